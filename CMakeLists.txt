@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(swell VERSION 0.1.0 DESCRIPTION "Coupled fluid-rigid-body SPH" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SWELL_BUILD_TESTS "Build the tests" ON)
+option(SWELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWELL_WERROR "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(OpenMP COMPONENTS CXX)
+
+add_compile_options(-Wall -Wextra)
+if(SWELL_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SWELL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The build tree has the layout of an installation: bin/swell, lib/libswell-core.so,
+# lib/swell/plugins/*, so the executable finds its plugins the same way in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(SWELL_PLUGIN_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib/swell/plugins")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+add_subdirectory(core)
+include(cmake/SwellPlugin.cmake)
+add_subdirectory(plugins)
+
+if(SWELL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# The SDK package for out-of-tree plugins: find_package(swell) + swell_add_plugin().
+include(CMakePackageConfigHelpers)
+install(DIRECTORY sdk/include/swell DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT swellTargets NAMESPACE swell:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swell)
+configure_package_config_file(cmake/swellConfig.cmake.in "${CMAKE_BINARY_DIR}/swellConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swell)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/swellConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/swellConfig.cmake" "${CMAKE_BINARY_DIR}/swellConfigVersion.cmake"
+  cmake/SwellPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swell)

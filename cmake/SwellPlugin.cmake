@@ -1,0 +1,66 @@
+# swell_add_plugin(NAME SOURCES file... PROVIDES category:type... [OUTPUT_DIRECTORY dir])
+#
+# Builds a swell plugin library NAME from SOURCES and writes its manifest
+# NAME.swell-plugin next to it, listing the types the library registers (the
+# core reads manifests to load only the libraries a scene needs, and checks the
+# library registers exactly what its manifest says).
+#
+# The library goes to OUTPUT_DIRECTORY, else ${SWELL_PLUGIN_OUTPUT_DIRECTORY},
+# else ${CMAKE_BINARY_DIR}/swell-plugins; point SWELL_PLUGIN_PATH (or a scene's
+# "plugin_paths") at that folder. `cmake --install` puts both files in
+# ${CMAKE_INSTALL_LIBDIR}/swell/plugins.
+include_guard(GLOBAL)
+include(GNUInstallDirs)
+
+function(swell_add_plugin name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "OUTPUT_DIRECTORY" "SOURCES;PROVIDES")
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "swell_add_plugin(${name}): SOURCES is empty")
+  endif()
+  if(NOT ARG_PROVIDES)
+    message(FATAL_ERROR "swell_add_plugin(${name}): PROVIDES is empty; list category:type for every registered type")
+  endif()
+  set(out "${ARG_OUTPUT_DIRECTORY}")
+  if(NOT out)
+    set(out "${SWELL_PLUGIN_OUTPUT_DIRECTORY}")
+  endif()
+  if(NOT out)
+    set(out "${CMAKE_BINARY_DIR}/swell-plugins")
+  endif()
+
+  add_library(${name} MODULE ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE swell::core)
+  set_target_properties(${name} PROPERTIES
+    PREFIX ""
+    LIBRARY_OUTPUT_DIRECTORY "${out}"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+
+  # {"library": "NAME.so", "provides": {"kernel": ["a", "b"], ...}}
+  set(categories "")
+  foreach(entry IN LISTS ARG_PROVIDES)
+    string(REPLACE ":" ";" parts "${entry}")
+    list(LENGTH parts n)
+    if(NOT n EQUAL 2)
+      message(FATAL_ERROR "swell_add_plugin(${name}): '${entry}' is not category:type")
+    endif()
+    list(GET parts 0 category)
+    list(GET parts 1 type)
+    list(APPEND categories ${category})
+    list(APPEND types_${category} "\"${type}\"")
+  endforeach()
+  list(REMOVE_DUPLICATES categories)
+  set(provides "")
+  foreach(category IN LISTS categories)
+    list(JOIN types_${category} ", " joined)
+    if(provides)
+      string(APPEND provides ", ")
+    endif()
+    string(APPEND provides "\"${category}\": [${joined}]")
+  endforeach()
+  file(GENERATE OUTPUT "${out}/${name}.swell-plugin"
+       CONTENT "{\"library\": \"$<TARGET_FILE_NAME:${name}>\", \"provides\": {${provides}}}\n")
+
+  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
+  install(FILES "${out}/${name}.swell-plugin" DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
+endfunction()

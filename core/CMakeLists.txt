@@ -1,0 +1,52 @@
+# libswell-core: the particle store, plugin registry, scene language and time
+# loop; the swell executable is a thin command line over it.
+add_library(swell_core SHARED
+  sdk/interfaces.cpp
+  sdk/parameters.cpp
+  sdk/particle_store.cpp
+  plugin/closest_match.cpp
+  plugin/plugin_registry.cpp
+  scene/json_locator.cpp
+  scene/scene_source.cpp
+  scene/scene_spec.cpp
+  scene/scene_validator.cpp
+  scene/scene_loader.cpp
+  scene/scene_reference.cpp
+  geometry/lattice.cpp
+  neighbors/cell_list.cpp
+  fluid/kernel_table.cpp
+  fluid/fluid_rates.cpp
+  fluid/leapfrog.cpp
+  loop/simulation.cpp
+  loop/time_loop.cpp
+  loop/runner.cpp
+  output/atomic_file.cpp
+  output/progress.cpp
+  output/vtk_writer.cpp)
+add_library(swell::core ALIAS swell_core)
+set_target_properties(swell_core PROPERTIES
+  OUTPUT_NAME swell-core
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  EXPORT_NAME core)
+target_include_directories(swell_core
+  PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_compile_features(swell_core PUBLIC cxx_std_20)
+target_link_libraries(swell_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE spdlog::spdlog ${CMAKE_DL_LIBS})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(swell_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
+
+add_executable(swell cli/main.cpp)
+target_include_directories(swell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swell PRIVATE swell_core)
+
+install(TARGETS swell_core EXPORT swellTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS swell RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,148 @@
+// The `swell` command line. Exit codes: 0 ok, 1 the run failed, 2 bad input
+// (scene, command line or a plugin the scene needs). See `swell --help`.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "loop/runner.hpp"
+#include "plugin/plugin_registry.hpp"
+#include "scene/scene_loader.hpp"
+#include "scene/scene_reference.hpp"
+#include "swell/version.hpp"
+
+namespace {
+
+constexpr const char* usage = R"(usage: swell COMMAND [ARGS]
+
+commands:
+  run SCENE [--set /pointer=value ...] [--out DIR] [--strict] [--quiet]
+        run a scene; the run folder (default runs/<name>) gets the resolved
+        scene, log.txt, series.csv, summary.json and ParaView frames
+  validate SCENE [--set /pointer=value ...] [--print]
+        check a scene without running it; --print writes the resolved scene
+  plugins [TYPE|CATEGORY]
+        list plugin types with their parameters, defaults, units and meaning
+  schema
+        print a JSON Schema of the scene language (for editors)
+  docs
+        print the scene-language reference (docs/scene-language.md)
+
+options:
+  --help       this text
+  --version    the version of swell and of its plugin ABI
+
+plugins are searched in the scene's "plugin_paths", then SWELL_PLUGIN_PATH
+(colon-separated folders), then the installed plugin folder.
+
+exit codes: 0 ok, 1 run failed, 2 bad input (scene, command line, plugin)
+)";
+
+struct Arguments {
+    std::string command, scene, out, topic;
+    std::vector<swell::SetOverride> overrides;
+    bool strict = false, quiet = false, print = false;
+};
+
+Arguments parse(int argc, char** argv) {
+    Arguments a;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) throw swell::InputError("no command given; try 'swell --help'");
+    a.command = args[0];
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        auto value = [&](const char* option) {
+            if (i + 1 >= args.size()) throw swell::InputError(std::string(option) + " needs a value");
+            return args[++i];
+        };
+        if (arg == "--set") a.overrides.push_back(swell::parse_set_override(value("--set")));
+        else if (arg.rfind("--set=", 0) == 0) a.overrides.push_back(swell::parse_set_override(arg.substr(6)));
+        else if (arg == "--out") a.out = value("--out");
+        else if (arg == "--strict") a.strict = true;
+        else if (arg == "--quiet") a.quiet = true;
+        else if (arg == "--print") a.print = true;
+        else if (!arg.empty() && arg[0] == '-') throw swell::InputError("unknown option '" + arg + "'; try 'swell --help'");
+        else if (a.command == "plugins" && a.topic.empty()) a.topic = arg;
+        else if ((a.command == "run" || a.command == "validate") && a.scene.empty()) a.scene = arg;
+        else throw swell::InputError("unexpected argument '" + arg + "' for '" + a.command + "'");
+    }
+    if ((a.command == "run" || a.command == "validate") && a.scene.empty())
+        throw swell::InputError("'swell " + a.command + "' needs a scene file");
+    return a;
+}
+
+int list_plugins(const std::string& topic) {
+    swell::PluginRegistry registry(swell::PluginRegistry::default_search_path());
+    registry.load_all();
+    bool any = false;
+    for (const auto& [category, types] : registry.types()) {
+        for (const auto& [name, info] : types) {
+            if (!topic.empty() && topic != name && topic != category) continue;
+            const auto* lib = registry.library_of(category, name);
+            std::cout << swell::describe_type(info, lib ? lib->file.filename().string() : "?") << "\n";
+            any = true;
+        }
+    }
+    if (!any && !topic.empty()) {
+        std::vector<std::string> known = registry.known_types("");
+        for (const auto& [category, types] : registry.types()) known.push_back(category);
+        throw swell::InputError("no plugin type or category '" + topic + "'");
+    }
+    if (!any) std::cout << "no plugins found\n";
+    return swell::exit_code::ok;
+}
+
+int run(int argc, char** argv) {
+    if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+        std::cout << usage;
+        return swell::exit_code::ok;
+    }
+    if (argc >= 2 && std::strcmp(argv[1], "--version") == 0) {
+        std::cout << "swell " << SWELL_SDK_VERSION_STRING << " (plugin ABI " << SWELL_PLUGIN_ABI_VERSION << ")\n";
+        return swell::exit_code::ok;
+    }
+    Arguments a = parse(argc, argv);
+    if (a.command == "run") {
+        swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
+        swell::RunOptions options;
+        options.out = a.out;
+        options.strict = a.strict;
+        options.quiet = a.quiet;
+        swell::run_scene(scene, options);
+        return swell::exit_code::ok;
+    }
+    if (a.command == "validate") {
+        swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
+        if (a.print) std::cout << scene.resolved.dump(2) << "\n";
+        else std::cout << a.scene << ": valid\n";
+        return swell::exit_code::ok;
+    }
+    if (a.command == "plugins") return list_plugins(a.topic);
+    if (a.command == "schema" || a.command == "docs") {
+        swell::PluginRegistry registry(swell::PluginRegistry::default_search_path());
+        registry.load_all();
+        if (a.command == "schema") std::cout << swell::scene_json_schema(registry).dump(2) << "\n";
+        else std::cout << swell::scene_reference_markdown(registry);
+        return swell::exit_code::ok;
+    }
+    throw swell::InputError("unknown command '" + a.command + "'; commands: run, validate, plugins, schema, docs");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const swell::InputError& e) {
+        std::fprintf(stderr, "swell: error: %s\n", e.what());
+        return swell::exit_code::bad_input;
+    } catch (const swell::RunError& e) {
+        std::fprintf(stderr, "swell: run failed: %s\n", e.what());
+        return swell::exit_code::run_failed;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "swell: internal error: %s\n", e.what());
+        return swell::exit_code::run_failed;
+    }
+}

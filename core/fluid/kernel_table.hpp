@@ -1,0 +1,44 @@
+// A kernel plugin sampled once into a table and evaluated inline.
+//
+// This is how the pair loops avoid a virtual call per particle pair: the
+// plugin is asked for psi(q) and psi'(q) only while the table is built.
+// Linear interpolation on 4096 intervals of q in [0, support] keeps the error
+// below 1e-7 of the kernel's peak for the cubic spline (error ~ dq^2/8 max|psi''|).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "swell/kernel.hpp"
+
+namespace swell {
+
+class KernelTable {
+public:
+    KernelTable() = default;
+    KernelTable(const Kernel& kernel, double h, int dimension, int intervals = 4096);
+
+    double radius() const { return radius_; }  // support radius [m] = support * h
+    double h() const { return h_; }
+
+    // W(r) and F(r) = W'(r)/r, so that grad_i W(r_i - r_j) = F * (r_i - r_j).
+    void evaluate(double r, double& w, double& f) const {
+        const double x = r * inverse_dr_;
+        const int k = static_cast<int>(x);
+        if (k >= intervals_) {
+            w = 0;
+            f = 0;
+            return;
+        }
+        const double t = x - k;
+        w = w_[k] + t * (w_[k + 1] - w_[k]);
+        f = f_[k] + t * (f_[k + 1] - f_[k]);
+    }
+
+private:
+    double h_ = 0, radius_ = 0, inverse_dr_ = 0;
+    int intervals_ = 0;
+    std::vector<double> w_, f_;
+};
+
+}  // namespace swell

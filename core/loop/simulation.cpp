@@ -1,0 +1,182 @@
+// Building a simulation from a resolved scene: only what the scene names is
+// loaded, allocated and run.
+#include "loop/simulation.hpp"
+
+#include <cmath>
+
+#include "errors.hpp"
+#include "fluid/fluid_fields.hpp"
+#include "fluid/fluid_rates.hpp"
+#include "geometry/lattice.hpp"
+
+namespace swell {
+
+namespace {
+Eigen::Vector3d to_vector(const Json& array) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < array.size() && i < 3; ++i) v[static_cast<int>(i)] = array[i].get<double>();
+    return v;
+}
+}  // namespace
+
+Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
+    const Json& s = scene.resolved;
+    const int dim = scene.dimension;
+    PluginRegistry& registry = *scene.registry;
+
+    domain_.dimension = dim;
+    domain_.min = to_vector(s["domain"]["min"]);
+    domain_.max = to_vector(s["domain"]["max"]);
+    gravity_ = to_vector(s["gravity"]);
+    dt_ = s["time"]["step"].get<double>();
+    end_time_ = s["time"]["end"].get<double>();
+    min_density_ratio_ = s["checks"]["min_density_ratio"].get<double>();
+    max_density_ratio_ = s["checks"]["max_density_ratio"].get<double>();
+
+    PluginContext context;
+    context.dimension = dim;
+    if (s.contains("fluid")) {
+        const Json& f = s["fluid"];
+        FluidModel model;
+        model.rest_density = f["rest_density"].get<double>();
+        model.spacing = f["spacing"].get<double>();
+        model.h = model.spacing * f["smoothing_ratio"].get<double>();
+        model.point_mass = model.rest_density * std::pow(model.spacing, dim);
+        context.spacing = model.spacing;
+        context.smoothing_length = model.h;
+        context.rest_density = model.rest_density;
+
+        context.pointer = "/fluid/kernel";
+        model.kernel = registry.create<Kernel>(f["kernel"]["type"].get<std::string>(),
+                                               Parameters(f["kernel"], context.pointer), context);
+        context.pointer = "/fluid/eos";
+        model.eos = registry.create<EquationOfState>(f["eos"]["type"].get<std::string>(),
+                                                     Parameters(f["eos"], context.pointer), context);
+        model.table = KernelTable(*model.kernel, model.h, dim);
+        fluid_ = std::move(model);
+
+        for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
+            particles_.declare_vector(name);
+        particles_.declare_scalar(field::density, fluid_->rest_density);
+        particles_.declare_scalar(field::density_half, fluid_->rest_density);
+        particles_.declare_scalar(field::density_rate);
+        particles_.declare_scalar(field::pressure);
+        particles_.declare_scalar(field::mass, fluid_->point_mass);
+
+        for (std::size_t b = 0; b < f["blocks"].size(); ++b)
+            add_box_points(f["blocks"][b], Kind::Fluid, "/fluid/blocks/" + std::to_string(b));
+        for (std::size_t w = 0; w < s["walls"].size(); ++w)
+            add_box_points(s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
+        phases_ = {"boundaries (before forces)", "neighbour search", "fluid rates", "integration",
+                   "boundaries (after integration)", "health checks"};
+    } else {
+        phases_ = {"boundaries (before forces)", "boundaries (after integration)"};
+    }
+
+    for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
+        const Json& bc = s["boundaries"][b];
+        context.pointer = "/boundaries/" + std::to_string(b);
+        boundaries_.push_back(registry.create<BoundaryCondition>(bc["type"].get<std::string>(),
+                                                                  Parameters(bc, context.pointer), context));
+        try {
+            boundaries_.back()->setup(particles_, domain_);
+        } catch (const std::exception& e) {
+            throw InputError(context.pointer + " (" + bc["type"].get<std::string>() +
+                             "): set-up failed: " + e.what());
+        }
+        domain_open_ = domain_open_ || boundaries_.back()->opens_domain();
+    }
+    if (fluid_) update_pressure(particles_, *fluid_->eos);
+}
+
+void Simulation::add_box_points(const Json& box, Kind kind, const std::string& pointer) {
+    const auto points = fill_box(to_vector(box["min"]), to_vector(box["max"]), fluid_->spacing,
+                                 particles_.dimension());
+    if (points.empty())
+        throw InputError(pointer + ": the box holds no point at spacing " + std::to_string(fluid_->spacing) +
+                         " (make it at least one spacing wide along every axis)");
+    const std::size_t first = particles_.add_points(points.size(), kind);
+    const Eigen::Vector3d velocity = to_vector(box["velocity"]);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        particles_.set_vector_at(field::position, first + k, points[k]);
+        particles_.set_vector_at(field::velocity, first + k, velocity);
+        particles_.set_vector_at(field::velocity_half, first + k, velocity);
+    }
+}
+
+StepContext Simulation::context() {
+    StepContext c{particles_, domain_};
+    c.time = time_;
+    c.dt = dt_;
+    c.step = step_;
+    if (fluid_) {
+        c.smoothing_length = fluid_->h;
+        c.spacing = fluid_->spacing;
+        c.rest_density = fluid_->rest_density;
+    }
+    return c;
+}
+
+Simulation::StepLimits Simulation::step_limits() const {
+    StepLimits limits;
+    if (!fluid_) return limits;
+    const int dim = particles_.dimension();
+    const ConstVectorColumns u = particles_.vector(field::velocity);
+    const ConstVectorColumns a = particles_.vector(field::acceleration);
+    double u_max = 0, a_max = 0;
+    const Kind* kind = particles_.kind();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall) continue;
+        double u2 = 0, a2 = 0;
+        for (int d = 0; d < dim; ++d) {
+            u2 += u.c[d][i] * u.c[d][i];
+            a2 += a.c[d][i] * a.c[d][i];
+        }
+        u_max = std::max(u_max, std::sqrt(u2));
+        a_max = std::max(a_max, std::sqrt(a2));
+    }
+    a_max = std::max(a_max, gravity_.norm());
+    const double c = fluid_->eos->sound_speed();
+    limits.acoustic = 0.25 * fluid_->h / (c + u_max);
+    limits.force = a_max > 0 ? 0.25 * std::sqrt(fluid_->h / a_max) : INFINITY;
+    limits.text = "acoustic 0.25 h/(c + |u|max) = 0.25*" + std::to_string(fluid_->h) + "/(" +
+                  std::to_string(c) + " + " + std::to_string(u_max) + ") = " + std::to_string(limits.acoustic) +
+                  " s, force 0.25 sqrt(h/|a|max) = " + std::to_string(limits.force) +
+                  " s, with h the smoothing length";
+    return limits;
+}
+
+double Simulation::kinetic_energy() const {
+    if (!fluid_) return 0;
+    const ConstVectorColumns u = particles_.vector(field::velocity);
+    const double* m = particles_.scalar(field::mass);
+    double e = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (particles_.kind()[i] != Kind::Fluid) continue;
+        double u2 = 0;
+        for (int d = 0; d < particles_.dimension(); ++d) u2 += u.c[d][i] * u.c[d][i];
+        e += 0.5 * m[i] * u2;
+    }
+    return e;
+}
+
+double Simulation::total_mass() const {
+    if (!fluid_) return 0;
+    const double* m = particles_.scalar(field::mass);
+    double total = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (particles_.kind()[i] == Kind::Fluid) total += m[i];
+    return total;
+}
+
+double Simulation::max_density_deviation() const {
+    if (!fluid_) return 0;
+    const double* rho = particles_.scalar(field::density);
+    double worst = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (particles_.kind()[i] == Kind::Fluid)
+            worst = std::max(worst, std::abs(rho[i] / fluid_->rest_density - 1.0));
+    return worst;
+}
+
+}  // namespace swell

@@ -1,0 +1,103 @@
+// A simulation: the particle store, the models the scene named, and the time
+// loop that advances them. Simulation::step() in time_loop.cpp is the whole
+// algorithm of one step, phase by phase.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fluid/kernel_table.hpp"
+#include "neighbors/cell_list.hpp"
+#include "scene/scene_loader.hpp"
+#include "swell/boundary_condition.hpp"
+#include "swell/domain.hpp"
+#include "swell/equation_of_state.hpp"
+#include "swell/kernel.hpp"
+#include "swell/particle_store.hpp"
+
+namespace swell {
+
+// The fluid's models and constants; absent when the scene has no /fluid.
+struct FluidModel {
+    std::unique_ptr<Kernel> kernel;
+    std::unique_ptr<EquationOfState> eos;
+    KernelTable table;
+    double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
+};
+
+// Wall time spent in each named phase of the loop.
+class PhaseClock {
+public:
+    void add(const std::string& phase, double seconds) { seconds_[phase] += seconds; }
+    const std::map<std::string, double>& seconds() const { return seconds_; }
+
+private:
+    std::map<std::string, double> seconds_;
+};
+
+class Simulation {
+public:
+    // Builds the store and every model the scene names, and nothing else.
+    // Throws InputError (the scene or a plugin is wrong).
+    explicit Simulation(LoadedScene& scene);
+
+    // Advances by one time step. Throws RunError when the state blows up.
+    void step();
+    bool finished() const { return time_ >= end_time_ - 1e-12 * end_time_; }
+
+    double time() const { return time_; }
+    double time_step() const { return dt_; }
+    double end_time() const { return end_time_; }
+    std::int64_t steps() const { return step_; }
+    const ParticleStore& particles() const { return particles_; }
+    ParticleStore& particles() { return particles_; }
+    const Domain& domain() const { return domain_; }
+    const std::optional<FluidModel>& fluid() const { return fluid_; }
+    const PhaseClock& clock() const { return clock_; }
+    // The names of the phases this scene runs, in loop order.
+    const std::vector<std::string>& phases() const { return phases_; }
+
+    // Time-step limits from the current state (method.md, issue 3):
+    // acoustic 0.25 h / (c + |u|max) and force 0.25 sqrt(h / |a|max).
+    struct StepLimits {
+        double acoustic = 0, force = 0;
+        std::string text;  // how they were computed, for messages
+    };
+    StepLimits step_limits() const;
+
+    // Diagnostics over the fluid points.
+    double kinetic_energy() const;
+    double total_mass() const;
+    double max_density_deviation() const;  // max |rho/rho0 - 1| over fluid points
+
+private:
+    StepContext context();
+    void add_box_points(const Json& box, Kind kind, const std::string& pointer);
+
+    // The phases of one step (time_loop.cpp).
+    void apply_boundaries_before_forces();
+    void find_neighbours();
+    void compute_rates();
+    void integrate();
+    void apply_boundaries_after_integration();
+    void check_health();
+
+    ParticleStore particles_;
+    Domain domain_;
+    Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
+    std::optional<FluidModel> fluid_;
+    std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
+    std::vector<std::string> phases_;
+    CellList cells_;
+    PhaseClock clock_;
+    double dt_ = 0, end_time_ = 0, time_ = 0;
+    std::int64_t step_ = 0;
+    double min_density_ratio_ = 0.5, max_density_ratio_ = 1.5;
+    bool domain_open_ = false;
+};
+
+}  // namespace swell

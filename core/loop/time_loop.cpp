@@ -1,0 +1,133 @@
+// The time loop. One call of Simulation::step() is one time step of the
+// algorithm (design.md, "One step of the time loop"); each phase is a named
+// member function below, timed under its name. A phase whose physics the scene
+// does not name returns at once.
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "errors.hpp"
+#include "fluid/fluid_fields.hpp"
+#include "fluid/fluid_rates.hpp"
+#include "fluid/leapfrog.hpp"
+#include "loop/simulation.hpp"
+
+namespace swell {
+
+namespace {
+// Times a phase: PhaseTimer t(clock, "name"); the phase's work; end of scope.
+class PhaseTimer {
+public:
+    PhaseTimer(PhaseClock& clock, const char* phase)
+        : clock_(clock), phase_(phase), start_(std::chrono::steady_clock::now()) {}
+    ~PhaseTimer() {
+        clock_.add(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    }
+
+private:
+    PhaseClock& clock_;
+    const char* phase_;
+    std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
+
+void Simulation::step() {
+    apply_boundaries_before_forces();      // 1. spawn, convert and remove points
+    find_neighbours();                     // 2. cell lists over all points
+    compute_rates();                       // 3. EOS, density rates, accelerations
+    // 4-5. rigid bodies and controllers join here (issues 4 and 5).
+    integrate();                           // 6. leapfrog
+    apply_boundaries_after_integration();  // wrap periodic axes, freeze ghosts
+    time_ += dt_;
+    ++step_;
+    check_health();                        // 7. stop on NaN, density out of band, lost points
+}
+
+void Simulation::apply_boundaries_before_forces() {
+    if (boundaries_.empty()) return;
+    PhaseTimer timer(clock_, "boundaries");
+    StepContext c = context();
+    for (auto& b : boundaries_) b->before_forces(c);
+}
+
+void Simulation::find_neighbours() {
+    if (!fluid_) return;
+    PhaseTimer timer(clock_, "neighbour search");
+    try {
+        cells_.build(particles_, domain_, fluid_->table.radius());
+    } catch (const std::exception& e) {
+        throw RunError("step " + std::to_string(step_) + ", t = " + std::to_string(time_) +
+                       " s: neighbour search failed: " + e.what());
+    }
+}
+
+void Simulation::compute_rates() {
+    if (!fluid_) return;
+    PhaseTimer timer(clock_, "fluid rates");
+    update_pressure(particles_, *fluid_->eos);
+    compute_fluid_rates(particles_, cells_, fluid_->table, gravity_);
+}
+
+void Simulation::integrate() {
+    if (!fluid_) return;
+    PhaseTimer timer(clock_, "integration");
+    leapfrog_step(particles_, dt_, step_ == 0);
+}
+
+void Simulation::apply_boundaries_after_integration() {
+    if (boundaries_.empty()) return;
+    PhaseTimer timer(clock_, "boundaries");
+    StepContext c = context();
+    for (auto& b : boundaries_) b->after_integration(c);
+}
+
+void Simulation::check_health() {
+    if (!fluid_) return;
+    PhaseTimer timer(clock_, "health checks");
+    const int dim = particles_.dimension();
+    const ConstVectorColumns x = particles_.vector(field::position);
+    const ConstVectorColumns u = particles_.vector(field::velocity);
+    const double* rho = particles_.scalar(field::density);
+    const Kind* kind = particles_.kind();
+    const double rho0 = fluid_->rest_density;
+
+    auto fail = [&](std::size_t i, const std::string& what) {
+        std::ostringstream m;
+        m << "run stopped at step " << step_ << ", t = " << time_ << " s: " << to_string(kind[i])
+          << " point " << particles_.id()[i] << " at (";
+        for (int d = 0; d < dim; ++d) m << (d ? ", " : "") << x.c[d][i];
+        m << "): " << what;
+        // Name the likely cause: a step over the stability limits is the usual one.
+        const StepLimits limits = step_limits();
+        const double limit = std::min(limits.acoustic, limits.force);
+        if (std::isfinite(limit) && dt_ > limit)
+            m << "; likely cause: the time step " << dt_ << " s exceeds the stability limit " << limit
+              << " s (" << limits.text << ")";
+        else
+            m << "; likely cause: a pressure wave from the initial state or boundaries too close to "
+                 "the fluid (the time step " << dt_ << " s is within the limits: " << limits.text << ")";
+        throw RunError(m.str());
+    };
+
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall) continue;
+        bool finite = std::isfinite(rho[i]);
+        for (int d = 0; d < dim; ++d) finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
+        if (!finite) fail(i, "position, velocity or density is not finite (NaN or Inf)");
+        const double ratio = rho[i] / rho0;
+        if (ratio > max_density_ratio_)
+            fail(i, "density ratio rho/rho0 = " + std::to_string(ratio) + " above /checks/max_density_ratio " +
+                        std::to_string(max_density_ratio_));
+        if (ratio < min_density_ratio_)
+            fail(i, "density ratio rho/rho0 = " + std::to_string(ratio) + " below /checks/min_density_ratio " +
+                        std::to_string(min_density_ratio_));
+        if (!domain_open_ && kind[i] == Kind::Fluid) {
+            Eigen::Vector3d p = Eigen::Vector3d::Zero();
+            for (int d = 0; d < dim; ++d) p[d] = x.c[d][i];
+            if (!domain_.contains(p))
+                fail(i, "the point left the closed domain (no boundary condition of the scene lets points out)");
+        }
+    }
+}
+
+}  // namespace swell

@@ -1,0 +1,25 @@
+// Progress of a run: simulated time, steps per second and ETA. On a terminal
+// one line updates in place; in a log or a pipe, plain lines at intervals.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+
+namespace swell {
+
+class Progress {
+public:
+    Progress(double end_time, double interval_seconds, bool quiet);
+    void update(double time, long long steps, bool force = false);
+    void finish(double time, long long steps);
+
+private:
+    double end_time_, interval_;
+    bool quiet_, terminal_;
+    std::chrono::steady_clock::time_point start_, last_;
+};
+
+// "1:02:03" or "2:03" for a number of seconds.
+std::string format_duration(double seconds);
+
+}  // namespace swell

@@ -1,0 +1,42 @@
+// Where each value of a JSON text is: JSON pointer -> line and column.
+//
+// nlohmann::json keeps no source positions, so after it has accepted a text
+// this small scanner walks the same text once and records, for every value and
+// every object key, where it starts. Error messages use it to point at
+// "scene.json:12:9".
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace swell {
+
+struct SourcePosition {
+    int line = 0;    // 1-based
+    int column = 0;  // 1-based, in bytes
+};
+
+class JsonLocator {
+public:
+    JsonLocator() = default;
+    // `text` must be valid JSON (parse it with nlohmann first).
+    explicit JsonLocator(const std::string& text);
+
+    // Where the value at `pointer` starts; for a pointer that does not exist,
+    // the position of its nearest existing ancestor.
+    std::optional<SourcePosition> value(const std::string& pointer) const;
+    // Where the key of the member at `pointer` starts (for "unknown key" errors).
+    std::optional<SourcePosition> key(const std::string& pointer) const;
+
+    // Line and column of a byte offset (for nlohmann's syntax errors).
+    static SourcePosition position_of(const std::string& text, std::size_t offset);
+
+private:
+    std::map<std::string, SourcePosition> values_, keys_;
+};
+
+// Escapes one reference token of a JSON pointer (RFC 6901: ~ -> ~0, / -> ~1).
+std::string escape_pointer_token(const std::string& token);
+
+}  // namespace swell

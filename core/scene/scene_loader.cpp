@@ -1,0 +1,163 @@
+#include "scene/scene_loader.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "scene/scene_spec.hpp"
+#include "scene/scene_validator.hpp"
+
+namespace swell {
+
+namespace fs = std::filesystem;
+
+SetOverride parse_set_override(const std::string& argument) {
+    const std::size_t eq = argument.find('=');
+    if (argument.empty() || argument[0] != '/' || eq == std::string::npos || eq == 1)
+        throw InputError("bad --set '" + argument +
+                         "': expected /json/pointer=value, e.g. --set /time/end=2.5");
+    SetOverride o;
+    o.pointer = argument.substr(0, eq);
+    const std::string text = argument.substr(eq + 1);
+    try {
+        (void)Json::json_pointer(o.pointer);
+    } catch (const Json::exception& e) {
+        throw InputError("bad --set '" + argument + "': '" + o.pointer + "' is not a JSON pointer");
+    }
+    o.value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (o.value.is_discarded()) o.value = text;
+    return o;
+}
+
+namespace {
+
+void apply_override(Json& scene, const SetOverride& o) {
+    Json::json_pointer pointer(o.pointer);
+    Json::json_pointer parent = pointer.parent_pointer();
+    const std::string last = pointer.back();
+    if (!scene.contains(parent))
+        throw InputError("bad --set " + o.pointer + ": the scene has nothing at " +
+                         (parent.empty() ? std::string("/") : parent.to_string()));
+    Json& container = scene[parent];
+    if (container.is_object()) {
+        container[last] = o.value;
+    } else if (container.is_array()) {
+        std::size_t index = 0;
+        try {
+            std::size_t used = 0;
+            index = std::stoul(last, &used);
+            if (used != last.size()) throw std::invalid_argument(last);
+        } catch (const std::exception&) {
+            throw InputError("bad --set " + o.pointer + ": '" + last + "' is not an index of the array at " +
+                             parent.to_string());
+        }
+        if (index >= container.size())
+            throw InputError("bad --set " + o.pointer + ": index " + last + " is past the end of " +
+                             parent.to_string() + " (" + std::to_string(container.size()) + " items)");
+        container[index] = o.value;
+    } else {
+        throw InputError("bad --set " + o.pointer + ": " + parent.to_string() + " is " +
+                         describe_found(container) + ", not an object or an array");
+    }
+}
+
+void check_box(const SceneSource& source, const Json& box, const std::string& pointer, int dimension) {
+    for (int d = 0; d < dimension; ++d) {
+        if (box["max"][d].get<double>() <= box["min"][d].get<double>())
+            source.fail(pointer + "/max/" + std::to_string(d),
+                        "expected max > min along axis " + std::to_string(d) + ", found max " +
+                            box["max"][d].dump() + " <= min " + box["min"][d].dump());
+    }
+}
+
+// Rules that involve more than one value.
+void check_consistency(const SceneSource& source, const Json& scene, int dimension) {
+    check_box(source, scene["domain"], "/domain", dimension);
+    if (scene.contains("fluid"))
+        for (std::size_t i = 0; i < scene["fluid"]["blocks"].size(); ++i)
+            check_box(source, scene["fluid"]["blocks"][i], "/fluid/blocks/" + std::to_string(i), dimension);
+    for (std::size_t i = 0; i < scene["walls"].size(); ++i) {
+        check_box(source, scene["walls"][i], "/walls/" + std::to_string(i), dimension);
+        if (!scene.contains("fluid"))
+            source.fail("/walls/" + std::to_string(i),
+                        "walls take their point spacing from /fluid/spacing, but the scene has no /fluid");
+    }
+    const double step = scene["time"]["step"].get<double>(), end = scene["time"]["end"].get<double>();
+    if (step > end)
+        source.fail("/time/step", "expected a time step no longer than /time/end (" +
+                                      scene["time"]["end"].dump() + "), found " + scene["time"]["step"].dump());
+}
+
+}  // namespace
+
+LoadedScene load_scene_text(const std::string& file, const std::string& text,
+                            const std::vector<SetOverride>& overrides) {
+    LoadedScene scene;
+    scene.source.file = file;
+    scene.source.text = text;
+    scene.directory = fs::path(file).parent_path();
+
+    Json raw;
+    try {
+        raw = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+        SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
+        std::string what = e.what();
+        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5: syntax
+        // error while parsing object - ..."; keep the part after "syntax error".
+        if (auto at = what.find("syntax error"); at != std::string::npos) what = what.substr(at);
+        throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
+                         ": not valid JSON: " + what);
+    }
+    scene.source.locator = JsonLocator(text);
+    if (!raw.is_object()) scene.source.fail("", "expected the scene to be an object, found " + describe_found(raw));
+
+    for (const auto& o : overrides) {
+        apply_override(raw, o);
+        scene.source.set_pointers.push_back(o.pointer);
+    }
+
+    // The dimension and the plugin folders come first: vector lengths depend on
+    // the one, and the plugin types can only be checked once the other is known.
+    PluginRegistry bootstrap({});
+    SceneValidator early(scene.source, bootstrap, 3);
+    const auto& members = scene_members();
+    auto member = [&](const std::string& name) -> const ParameterSpec& {
+        for (const auto& m : members)
+            if (m.name == name) return m;
+        throw std::logic_error("no scene member " + name);
+    };
+    if (!raw.contains("dimension")) scene.source.fail("", "missing required key 'dimension' (expected 2 or 3)");
+    scene.dimension = static_cast<int>(early.value(raw["dimension"], member("dimension"), "/dimension").get<long long>());
+
+    std::vector<fs::path> search_path;
+    if (raw.contains("plugin_paths")) {
+        Json paths = early.value(raw["plugin_paths"], member("plugin_paths"), "/plugin_paths");
+        for (std::size_t i = 0; i < paths.size(); ++i) {
+            fs::path p = paths[i].get<std::string>();
+            if (p.is_relative()) p = scene.directory / p;
+            std::error_code ec;
+            if (!fs::is_directory(p, ec))
+                scene.source.fail("/plugin_paths/" + std::to_string(i),
+                                  "expected a folder of plugins, found no folder " + p.string());
+            search_path.push_back(p);
+        }
+    }
+    for (auto& p : PluginRegistry::default_search_path()) search_path.push_back(p);
+    scene.registry = std::make_unique<PluginRegistry>(search_path);
+
+    SceneValidator validator(scene.source, *scene.registry, scene.dimension);
+    scene.resolved = validator.object(raw, members, "");
+    if (!scene.resolved.contains("name")) scene.resolved["name"] = fs::path(file).stem().string();
+    check_consistency(scene.source, scene.resolved, scene.dimension);
+    return scene;
+}
+
+LoadedScene load_scene(const std::string& file, const std::vector<SetOverride>& overrides) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError("cannot read scene " + file + ": no such file or not readable");
+    std::stringstream text;
+    text << in.rdbuf();
+    return load_scene_text(file, text.str(), overrides);
+}
+
+}  // namespace swell

@@ -1,0 +1,40 @@
+#include "scene/scene_source.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace swell {
+
+void SceneSource::fail(const std::string& pointer, const std::string& message, bool at_key) const {
+    // Built with append rather than operator+ chains: GCC 12 at -O3 warns
+    // falsely (-Wrestrict, GCC bug 105329) on long chains of string +.
+    std::string text;
+    const std::string shown = pointer.empty() ? std::string("/") : pointer;
+    for (const auto& set : set_pointers) {
+        if (pointer == set || pointer.rfind(set + "/", 0) == 0) {
+            text.append("--set ").append(set).append(": ").append(shown).append(": ").append(message);
+            text.append(" (scene ").append(file).append(")");
+            throw SceneError(text);
+        }
+    }
+    auto position = at_key ? locator.key(pointer) : locator.value(pointer);
+    text = file;
+    if (position)
+        text.append(":").append(std::to_string(position->line)).append(":").append(std::to_string(position->column));
+    text.append(": ").append(shown).append(": ").append(message);
+    throw SceneError(text);
+}
+
+std::string describe_found(const nlohmann::json& value) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    switch (value.type()) {
+        case nlohmann::json::value_t::object: return "an object " + text;
+        case nlohmann::json::value_t::array: return "an array " + text;
+        case nlohmann::json::value_t::string: return "the string " + text;
+        case nlohmann::json::value_t::boolean: return "the boolean " + text;
+        case nlohmann::json::value_t::null: return "null";
+        default: return text;
+    }
+}
+
+}  // namespace swell

@@ -1,0 +1,4 @@
+# One folder per plugin library; each registers its types from one entry point.
+add_subdirectory(kernels)
+add_subdirectory(eos)
+add_subdirectory(boundaries)

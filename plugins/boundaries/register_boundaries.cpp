@@ -1,0 +1,3 @@
+#include "periodic_boundary.hpp"
+
+SWELL_PLUGIN("boundaries", "1.0") { registrar.add<swell::plugins::PeriodicBoundary>(); }
