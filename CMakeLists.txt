@@ -20,6 +20,11 @@ find_package(spdlog REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O2/-O3 warns falsely on chains of std::string operator+ inside
+  # libstdc++'s own headers (GCC bugs 105329, 105651); fixed in GCC 13.
+  add_compile_options(-Wno-restrict)
+endif()
 if(SWELL_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,4 +1,4 @@
-# swell_add_plugin(NAME SOURCES file... PROVIDES category:type... [OUTPUT_DIRECTORY dir])
+# swell_add_plugin(NAME SOURCES file... PROVIDES category:type... [OUTPUT_DIRECTORY dir] [NO_INSTALL])
 #
 # Builds a swell plugin library NAME from SOURCES and writes its manifest
 # NAME.swell-plugin next to it, listing the types the library registers (the
@@ -8,12 +8,12 @@
 # The library goes to OUTPUT_DIRECTORY, else ${SWELL_PLUGIN_OUTPUT_DIRECTORY},
 # else ${CMAKE_BINARY_DIR}/swell-plugins; point SWELL_PLUGIN_PATH (or a scene's
 # "plugin_paths") at that folder. `cmake --install` puts both files in
-# ${CMAKE_INSTALL_LIBDIR}/swell/plugins.
+# ${CMAKE_INSTALL_LIBDIR}/swell/plugins unless NO_INSTALL is given.
 include_guard(GLOBAL)
 include(GNUInstallDirs)
 
 function(swell_add_plugin name)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "OUTPUT_DIRECTORY" "SOURCES;PROVIDES")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;PROVIDES")
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "swell_add_plugin(${name}): SOURCES is empty")
   endif()
@@ -61,6 +61,8 @@ function(swell_add_plugin name)
   file(GENERATE OUTPUT "${out}/${name}.swell-plugin"
        CONTENT "{\"library\": \"$<TARGET_FILE_NAME:${name}>\", \"provides\": {${provides}}}\n")
 
-  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
-  install(FILES "${out}/${name}.swell-plugin" DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
+  if(NOT ARG_NO_INSTALL)
+    install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
+    install(FILES "${out}/${name}.swell-plugin" DESTINATION ${CMAKE_INSTALL_LIBDIR}/swell/plugins)
+  endif()
 endfunction()

@@ -50,3 +50,9 @@ target_link_libraries(swell PRIVATE swell_core)
 install(TARGETS swell_core EXPORT swellTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS swell RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Regenerates docs/scene-language.md from the declared parameters.
+add_custom_target(scene_language_doc
+  COMMAND ${CMAKE_COMMAND} -E env SWELL_PLUGIN_PATH= $<TARGET_FILE:swell> docs > ${PROJECT_SOURCE_DIR}/docs/scene-language.md
+  DEPENDS swell kernels eos boundaries
+  COMMENT "Writing docs/scene-language.md")

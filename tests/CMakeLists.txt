@@ -1,3 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(plugins/broken)
+add_subdirectory(cli)
+add_subdirectory(out_of_tree)

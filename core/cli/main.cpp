@@ -8,6 +8,7 @@
 
 #include "errors.hpp"
 #include "loop/runner.hpp"
+#include "loop/simulation.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_reference.hpp"
@@ -114,9 +115,18 @@ int run(int argc, char** argv) {
         return swell::exit_code::ok;
     }
     if (a.command == "validate") {
+        // Everything a run checks before its first step: the scene, its plugins
+        // and the objects they make, and the points the scene describes.
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
-        if (a.print) std::cout << scene.resolved.dump(2) << "\n";
-        else std::cout << a.scene << ": valid\n";
+        swell::Simulation simulation(scene);
+        if (a.print) {
+            std::cout << scene.resolved.dump(2) << "\n";
+        } else {
+            const auto& p = simulation.particles();
+            std::cout << a.scene << ": valid; " << p.dimension() << "D, " << p.size() << " points ("
+                      << p.count(swell::Kind::Fluid) << " fluid, " << p.count(swell::Kind::Wall) << " wall, "
+                      << p.count(swell::Kind::Rigid) << " rigid, " << p.count(swell::Kind::Ghost) << " ghost)\n";
+        }
         return swell::exit_code::ok;
     }
     if (a.command == "plugins") return list_plugins(a.topic);

@@ -24,12 +24,13 @@ public:
     // W(r) and F(r) = W'(r)/r, so that grad_i W(r_i - r_j) = F * (r_i - r_j).
     void evaluate(double r, double& w, double& f) const {
         const double x = r * inverse_dr_;
-        const int k = static_cast<int>(x);
-        if (k >= intervals_) {
+        // Compare before converting: a far point (x beyond INT_MAX) must not overflow the index.
+        if (!(x < intervals_)) {
             w = 0;
             f = 0;
             return;
         }
+        const int k = static_cast<int>(x);
         const double t = x - k;
         w = w_[k] + t * (w_[k + 1] - w_[k]);
         f = f_[k] + t * (f_[k + 1] - f_[k]);

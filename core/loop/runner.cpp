@@ -132,6 +132,8 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     } catch (const RunError& e) {
         progress.finish(simulation.time(), simulation.steps());
         failure = e.what();
+        // The command line prints the failure as its last line; the log file keeps it too.
+        log->sinks().front()->set_level(spdlog::level::off);
         log->error("{}", failure);
         if (vtk) frames.write_frame(simulation.particles(), simulation.time());  // the state that failed
     }

@@ -3,6 +3,8 @@
 #include "loop/simulation.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "errors.hpp"
 #include "fluid/fluid_fields.hpp"
@@ -12,6 +14,20 @@
 namespace swell {
 
 namespace {
+// Makes the plugin object the scene describes at `pointer`; a plugin's refusal
+// is reported at that place in the scene.
+template <class Interface>
+std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& pointer, PluginContext context) {
+    const Json& value = scene.resolved[Json::json_pointer(pointer)];
+    context.pointer = pointer;
+    try {
+        return scene.registry->create<Interface>(value["type"].get<std::string>(), Parameters(value, pointer),
+                                                 context);
+    } catch (const InputError& e) {
+        scene.source.fail(pointer, e.what());
+    }
+}
+
 Eigen::Vector3d to_vector(const Json& array) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < array.size() && i < 3; ++i) v[static_cast<int>(i)] = array[i].get<double>();
@@ -22,7 +38,6 @@ Eigen::Vector3d to_vector(const Json& array) {
 Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
     const Json& s = scene.resolved;
     const int dim = scene.dimension;
-    PluginRegistry& registry = *scene.registry;
 
     domain_.dimension = dim;
     domain_.min = to_vector(s["domain"]["min"]);
@@ -46,12 +61,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         context.smoothing_length = model.h;
         context.rest_density = model.rest_density;
 
-        context.pointer = "/fluid/kernel";
-        model.kernel = registry.create<Kernel>(f["kernel"]["type"].get<std::string>(),
-                                               Parameters(f["kernel"], context.pointer), context);
-        context.pointer = "/fluid/eos";
-        model.eos = registry.create<EquationOfState>(f["eos"]["type"].get<std::string>(),
-                                                     Parameters(f["eos"], context.pointer), context);
+        model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context);
+        model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context);
         model.table = KernelTable(*model.kernel, model.h, dim);
         fluid_ = std::move(model);
 
@@ -64,9 +75,9 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         particles_.declare_scalar(field::mass, fluid_->point_mass);
 
         for (std::size_t b = 0; b < f["blocks"].size(); ++b)
-            add_box_points(f["blocks"][b], Kind::Fluid, "/fluid/blocks/" + std::to_string(b));
+            add_box_points(scene.source, f["blocks"][b], Kind::Fluid, "/fluid/blocks/" + std::to_string(b));
         for (std::size_t w = 0; w < s["walls"].size(); ++w)
-            add_box_points(s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
+            add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
         phases_ = {"boundaries (before forces)", "neighbour search", "fluid rates", "integration",
                    "boundaries (after integration)", "health checks"};
     } else {
@@ -74,27 +85,25 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
     }
 
     for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
-        const Json& bc = s["boundaries"][b];
-        context.pointer = "/boundaries/" + std::to_string(b);
-        boundaries_.push_back(registry.create<BoundaryCondition>(bc["type"].get<std::string>(),
-                                                                  Parameters(bc, context.pointer), context));
+        const std::string pointer = "/boundaries/" + std::to_string(b);
+        boundaries_.push_back(create_at<BoundaryCondition>(scene, pointer, context));
         try {
             boundaries_.back()->setup(particles_, domain_);
         } catch (const std::exception& e) {
-            throw InputError(context.pointer + " (" + bc["type"].get<std::string>() +
-                             "): set-up failed: " + e.what());
+            scene.source.fail(pointer, std::string("set-up failed: ") + e.what());
         }
         domain_open_ = domain_open_ || boundaries_.back()->opens_domain();
     }
     if (fluid_) update_pressure(particles_, *fluid_->eos);
 }
 
-void Simulation::add_box_points(const Json& box, Kind kind, const std::string& pointer) {
+void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind kind,
+                                const std::string& pointer) {
     const auto points = fill_box(to_vector(box["min"]), to_vector(box["max"]), fluid_->spacing,
                                  particles_.dimension());
     if (points.empty())
-        throw InputError(pointer + ": the box holds no point at spacing " + std::to_string(fluid_->spacing) +
-                         " (make it at least one spacing wide along every axis)");
+        source.fail(pointer, "expected a box at least one spacing (" + Json(fluid_->spacing).dump() +
+                                 ") wide along every axis, found one that holds no point");
     const std::size_t first = particles_.add_points(points.size(), kind);
     const Eigen::Vector3d velocity = to_vector(box["velocity"]);
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -139,10 +148,11 @@ Simulation::StepLimits Simulation::step_limits() const {
     const double c = fluid_->eos->sound_speed();
     limits.acoustic = 0.25 * fluid_->h / (c + u_max);
     limits.force = a_max > 0 ? 0.25 * std::sqrt(fluid_->h / a_max) : INFINITY;
-    limits.text = "acoustic 0.25 h/(c + |u|max) = 0.25*" + std::to_string(fluid_->h) + "/(" +
-                  std::to_string(c) + " + " + std::to_string(u_max) + ") = " + std::to_string(limits.acoustic) +
-                  " s, force 0.25 sqrt(h/|a|max) = " + std::to_string(limits.force) +
-                  " s, with h the smoothing length";
+    std::ostringstream text;
+    text << std::setprecision(4) << "acoustic 0.25 h/(c + |u|max) = 0.25*" << fluid_->h << "/(" << c << " + "
+         << u_max << ") = " << limits.acoustic << " s; force 0.25 sqrt(h/|a|max) = 0.25 sqrt(" << fluid_->h << "/"
+         << a_max << ") = " << limits.force << " s; h is the smoothing length";
+    limits.text = text.str();
     return limits;
 }
 

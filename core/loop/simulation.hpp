@@ -76,7 +76,7 @@ public:
 
 private:
     StepContext context();
-    void add_box_points(const Json& box, Kind kind, const std::string& pointer);
+    void add_box_points(const SceneSource& source, const Json& box, Kind kind, const std::string& pointer);
 
     // The phases of one step (time_loop.cpp).
     void apply_boundaries_before_forces();

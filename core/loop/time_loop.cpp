@@ -116,11 +116,11 @@ void Simulation::check_health() {
         if (!finite) fail(i, "position, velocity or density is not finite (NaN or Inf)");
         const double ratio = rho[i] / rho0;
         if (ratio > max_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + std::to_string(ratio) + " above /checks/max_density_ratio " +
-                        std::to_string(max_density_ratio_));
+            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() + " above /checks/max_density_ratio " +
+                        Json(max_density_ratio_).dump());
         if (ratio < min_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + std::to_string(ratio) + " below /checks/min_density_ratio " +
-                        std::to_string(min_density_ratio_));
+            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() + " below /checks/min_density_ratio " +
+                        Json(min_density_ratio_).dump());
         if (!domain_open_ && kind[i] == Kind::Fluid) {
             Eigen::Vector3d p = Eigen::Vector3d::Zero();
             for (int d = 0; d < dim; ++d) p[d] = x.c[d][i];

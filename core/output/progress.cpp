@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -29,7 +30,7 @@ void Progress::update(double time, long long steps, bool force) {
     last_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = elapsed > 0 ? steps / elapsed : 0;
-    const double eta = time > 0 ? elapsed * (end_time_ - time) / time : NAN;
+    const double eta = time > 0 ? elapsed * std::max(0.0, end_time_ - time) / time : NAN;
     char line[200];
     std::snprintf(line, sizeof line, "t = %.4g / %.4g s (%3.0f%%)  step %lld  %.0f steps/s  elapsed %s  ETA %s",
                   time, end_time_, 100.0 * time / end_time_, steps, rate, format_duration(elapsed).c_str(),

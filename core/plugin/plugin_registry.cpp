@@ -242,8 +242,7 @@ std::unique_ptr<PluginObject> PluginRegistry::create_object(const std::string& c
     const TypeInfo& info = type(category, name);
     const LoadedLibrary* lib = library_of(category, name);
     const std::string origin = category + " '" + name + "' (plugin " +
-                               (lib ? lib->file.filename().string() : std::string("?")) + ") at " +
-                               parameters.pointer();
+                               (lib ? lib->file.filename().string() : std::string("?")) + ")";
     try {
         std::unique_ptr<PluginObject> object = info.factory(parameters, context);
         if (!object) throw InputError(origin + ": the factory returned no object");

@@ -10,12 +10,12 @@ void SceneValidator::expected(const ParameterSpec& spec, const Json& found, cons
     source_.fail(pointer, "expected " + spec.expectation() + ", found " + describe_found(found));
 }
 
-void SceneValidator::check_range(double v, const ParameterSpec& spec, const std::string& pointer) {
+void SceneValidator::check_range(const Json& found, const ParameterSpec& spec, const std::string& pointer) {
+    const double v = found.get<double>();
     bool ok = true;
     if (spec.minimum) ok = ok && (spec.minimum_exclusive ? v > *spec.minimum : v >= *spec.minimum);
     if (spec.maximum) ok = ok && (spec.maximum_exclusive ? v < *spec.maximum : v <= *spec.maximum);
     if (!ok) {
-        Json found = v;
         source_.fail(pointer, "expected " + spec.expectation() + ", found " + describe_found(found) +
                                   " (out of range)");
     }
@@ -88,7 +88,7 @@ Json SceneValidator::value(const Json& v, const ParameterSpec& spec, const std::
             const std::string item = pointer + "/" + std::to_string(i);
             if (!array[i].is_number() || array[i].is_boolean())
                 source_.fail(item, "expected a number, found " + describe_found(array[i]));
-            check_range(array[i].get<double>(), spec, item);
+            check_range(array[i], spec, item);
         }
         return array;
     };
@@ -96,11 +96,11 @@ Json SceneValidator::value(const Json& v, const ParameterSpec& spec, const std::
     switch (spec.kind) {
         case ValueKind::Number:
             if (!v.is_number()) expected(spec, v, pointer);
-            check_range(v.get<double>(), spec, pointer);
+            check_range(v, spec, pointer);
             return v;
         case ValueKind::Integer:
             if (!v.is_number_integer()) expected(spec, v, pointer);
-            check_range(static_cast<double>(v.get<long long>()), spec, pointer);
+            check_range(v, spec, pointer);
             return v;
         case ValueKind::Boolean:
             if (!v.is_boolean()) expected(spec, v, pointer);

@@ -22,7 +22,7 @@ public:
 
 private:
     Json plugin(const Json& value, const ParameterSpec& spec, const std::string& pointer);
-    void check_range(double v, const ParameterSpec& spec, const std::string& pointer);
+    void check_range(const Json& found, const ParameterSpec& spec, const std::string& pointer);
     [[noreturn]] void expected(const ParameterSpec& spec, const Json& found, const std::string& pointer);
 
     const SceneSource& source_;

@@ -70,9 +70,10 @@ std::string ParameterSpec::expectation() const {
         case ValueKind::StringList: return "an array of strings";
         case ValueKind::Object: return "an object";
         case ValueKind::ObjectList: return "an array of objects";
-        case ValueKind::Plugin: return "an object {\"type\": ...} naming a " + category + " type";
+        case ValueKind::Plugin: return "an object {\"type\": NAME, ...} with NAME a type of category '" + category + "'";
         case ValueKind::PluginList:
-            return "an array of objects {\"type\": ...} naming " + category + " types";
+            return "an array of objects {\"type\": NAME, ...} with NAME a type of category '" + category +
+                   "'";
     }
     return "?";
 }

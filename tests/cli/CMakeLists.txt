@@ -1,0 +1,86 @@
+# Command-line behaviour: every broken input gets its own one-line message and
+# exit code 2; a run that blows up exits 1 with the step, the point and the
+# likely cause. Each case is one ctest test.
+set(expect "${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh")
+set(scenes "${PROJECT_SOURCE_DIR}/tests/scenes")
+set(valid "${scenes}/valid_small_2d.json")
+
+# swell_cli_test(NAME CODE PATTERN [ENV var=value] -- swell arguments...)
+function(swell_cli_test name code pattern)
+  cmake_parse_arguments(PARSE_ARGV 3 ARG "" "ENV" "")
+  set(args ${ARG_UNPARSED_ARGUMENTS})
+  list(POP_FRONT args)  # the "--"
+  add_test(NAME cli.${name} COMMAND ${expect} ${code} "${pattern}" -- $<TARGET_FILE:swell> ${args}
+           WORKING_DIRECTORY "${scenes}")
+  set(env "SWELL_PLUGIN_PATH=${ARG_ENV}")
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${env}")
+endfunction()
+
+# Broken scenes: every tests/scenes/broken/NAME.json has NAME.expect, the
+# extended regular expression its one-line error must match after "FILE:LINE:COL: ".
+file(GLOB broken_scenes RELATIVE "${scenes}/broken" CONFIGURE_DEPENDS "${scenes}/broken/*.json")
+foreach(file IN LISTS broken_scenes)
+  string(REGEX REPLACE "\\.json$" "" name "${file}")
+  if(NOT EXISTS "${scenes}/broken/${name}.expect")
+    message(FATAL_ERROR "tests/scenes/broken/${file} has no ${name}.expect")
+  endif()
+  swell_cli_test(scene.${name} 2 "@${scenes}/broken/${name}.expect" -- validate broken/${file})
+endforeach()
+
+# The command line itself.
+swell_cli_test(missing_scene_file 2 "cannot read scene no_such_scene.json: no such file" -- validate no_such_scene.json)
+swell_cli_test(set_without_slash 2 "bad --set 'time/end=1': expected /json/pointer=value" -- validate ${valid} --set time/end=1)
+swell_cli_test(set_index_past_end 2 "bad --set /fluid/blocks/5/min: the scene has nothing at /fluid/blocks/5"
+               -- validate ${valid} --set /fluid/blocks/5/min=[0,0])
+swell_cli_test(set_missing_parent 2 "bad --set /nothing/here: the scene has nothing at /nothing" -- validate ${valid} --set /nothing/here=1)
+swell_cli_test(set_wrong_type 2 "--set /time/end: /time/end: expected a number in \\(0, inf\\), found the string \"abc\""
+               -- validate ${valid} --set /time/end=abc)
+swell_cli_test(set_not_an_index 2 "'x' is not an index of the array at /fluid/blocks" -- validate ${valid} --set /fluid/blocks/x=1)
+swell_cli_test(unknown_command 2 "unknown command 'frobnicate'" -- frobnicate)
+swell_cli_test(unknown_option 2 "unknown option '--fast'" -- run ${valid} --fast)
+swell_cli_test(no_command 2 "no command given" --)
+swell_cli_test(unknown_plugin_topic 2 "no plugin type or category 'nonesuch'" -- plugins nonesuch)
+
+# The stability guard: refused before the run with --strict; a blow-up without it.
+swell_cli_test(strict_refuses_large_step 2 "/time/step 0.005 s exceeds the stability limit .*refused because of --strict"
+               -- run ${valid} --set /time/step=0.005 --set /time/end=0.1 --strict --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/strict)
+swell_cli_test(blow_up_stops_with_cause 1 "run stopped at step [0-9]+, t = .* s: fluid point [0-9]+ at .*likely cause: the time step 0.003 s exceeds the stability limit"
+               -- run ${valid} --set /time/step=0.003 --set /time/end=0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/blow_up)
+
+# Broken plugins (tests/plugins/broken), one on the search path at a time.
+set(broken "${SWELL_BROKEN_PLUGIN_ROOT}")
+swell_cli_test(plugin.missing_entry_point 2 "missing_entry_point.so is not a swell plugin: it has no 'swell_plugin_entry' symbol"
+               ENV "${broken}/missing_entry_point" -- validate ${valid} "--set=/fluid/eos={\"type\":\"no_entry\"}")
+swell_cli_test(plugin.wrong_abi_version 2 "was built for plugin ABI 999, this core has ABI 1"
+               ENV "${broken}/wrong_abi_version" -- validate ${valid} "--set=/fluid/eos={\"type\":\"old_abi\"}")
+swell_cli_test(plugin.wrong_fingerprint 2 "was built with 'sdk=0.1;stdlib=libstdc\\+\\+-cxx11abi1;scalar=float' but this core has 'sdk=.*scalar=double"
+               ENV "${broken}/wrong_fingerprint" -- validate ${valid} "--set=/fluid/eos={\"type\":\"other_build\"}")
+swell_cli_test(plugin.duplicate_type 2 "duplicate kernel type 'cubic_spline': provided by .*duplicate_type.so and .*kernels.so"
+               ENV "${broken}/duplicate_type" -- validate ${valid})
+swell_cli_test(plugin.throwing_factory 2 "/fluid/eos: eos 'throwing' \\(plugin broken_throwing_factory.so\\) refused its parameters: deliberate failure in the constructor"
+               ENV "${broken}/throwing_factory" -- validate ${valid} "--set=/fluid/eos={\"type\":\"throwing\"}")
+swell_cli_test(plugin.throwing_registration 2 "failed while registering its types \\(unknown exception\\)"
+               ENV "${broken}/throwing_registration" -- validate ${valid} "--set=/fluid/eos={\"type\":\"never\"}")
+swell_cli_test(plugin.registers_twice 2 "registers eos type 'twice' twice"
+               ENV "${broken}/registers_twice" -- validate ${valid} "--set=/fluid/eos={\"type\":\"twice\"}")
+swell_cli_test(plugin.manifest_mismatch 2 "does not match its manifest .*promised but not registered: eos promised; registered but not promised: eos other"
+               ENV "${broken}/manifest_mismatch" -- validate ${valid} "--set=/fluid/eos={\"type\":\"promised\"}")
+swell_cli_test(plugin.not_a_library 2 "cannot load plugin library .*not_a_library.so: .*"
+               ENV "${broken}/not_a_library" -- validate ${valid} "--set=/fluid/eos={\"type\":\"text\"}")
+
+# What works: the listing names every shipped type with its parameters.
+add_test(NAME cli.plugins_lists_parameters COMMAND $<TARGET_FILE:swell> plugins)
+set_tests_properties(cli.plugins_lists_parameters PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "eos 'tait' \\(eos.so\\).*c: a number in \\(0, inf\\) \\[m/s\\], required.*gamma: a number in \\[1, 20\\], default 7.*kernel 'cubic_spline'")
+add_test(NAME cli.validate_valid_scene COMMAND $<TARGET_FILE:swell> validate ${valid})
+set_tests_properties(cli.validate_valid_scene PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "valid; 2D, 104 points \\(64 fluid, 40 wall, 0 rigid, 0 ghost\\)")
+
+# docs/scene-language.md is generated from the declared parameters; it must be
+# what `swell docs` prints now (regenerate with: cmake --build build --target scene_language_doc).
+add_test(NAME docs.scene_language_is_current
+  COMMAND bash -c "'$<TARGET_FILE:swell>' docs | diff -u '${PROJECT_SOURCE_DIR}/docs/scene-language.md' -")
+set_tests_properties(docs.scene_language_is_current PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH=")
+add_test(NAME cli.schema_is_json_schema COMMAND $<TARGET_FILE:swell> schema)
+set_tests_properties(cli.schema_is_json_schema PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "\"\\$schema\": \"https://json-schema.org/draft/2020-12/schema\".*\"const\": \"tait\"")
