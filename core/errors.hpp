@@ -9,13 +9,13 @@ namespace swell {
 // The input is wrong: the scene, a command-line value, a plugin library the
 // scene needs. Exit code 2. The message is complete and fit for one line.
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 // The run itself failed (blow-up, a plugin failing mid-run, I/O). Exit code 1.
 class RunError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

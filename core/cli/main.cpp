@@ -50,24 +50,36 @@ struct Arguments {
 Arguments parse(int argc, char** argv) {
     Arguments a;
     std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty()) throw swell::InputError("no command given; try 'swell --help'");
+    if (args.empty())
+        throw swell::InputError("no command given; try 'swell --help'");
     a.command = args[0];
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& arg = args[i];
         auto value = [&](const char* option) {
-            if (i + 1 >= args.size()) throw swell::InputError(std::string(option) + " needs a value");
+            if (i + 1 >= args.size())
+                throw swell::InputError(std::string(option) + " needs a value");
             return args[++i];
         };
-        if (arg == "--set") a.overrides.push_back(swell::parse_set_override(value("--set")));
-        else if (arg.rfind("--set=", 0) == 0) a.overrides.push_back(swell::parse_set_override(arg.substr(6)));
-        else if (arg == "--out") a.out = value("--out");
-        else if (arg == "--strict") a.strict = true;
-        else if (arg == "--quiet") a.quiet = true;
-        else if (arg == "--print") a.print = true;
-        else if (!arg.empty() && arg[0] == '-') throw swell::InputError("unknown option '" + arg + "'; try 'swell --help'");
-        else if (a.command == "plugins" && a.topic.empty()) a.topic = arg;
-        else if ((a.command == "run" || a.command == "validate") && a.scene.empty()) a.scene = arg;
-        else throw swell::InputError("unexpected argument '" + arg + "' for '" + a.command + "'");
+        if (arg == "--set")
+            a.overrides.push_back(swell::parse_set_override(value("--set")));
+        else if (arg.rfind("--set=", 0) == 0)
+            a.overrides.push_back(swell::parse_set_override(arg.substr(6)));
+        else if (arg == "--out")
+            a.out = value("--out");
+        else if (arg == "--strict")
+            a.strict = true;
+        else if (arg == "--quiet")
+            a.quiet = true;
+        else if (arg == "--print")
+            a.print = true;
+        else if (!arg.empty() && arg[0] == '-')
+            throw swell::InputError("unknown option '" + arg + "'; try 'swell --help'");
+        else if (a.command == "plugins" && a.topic.empty())
+            a.topic = arg;
+        else if ((a.command == "run" || a.command == "validate") && a.scene.empty())
+            a.scene = arg;
+        else
+            throw swell::InputError("unexpected argument '" + arg + "' for '" + a.command + "'");
     }
     if ((a.command == "run" || a.command == "validate") && a.scene.empty())
         throw swell::InputError("'swell " + a.command + "' needs a scene file");
@@ -80,18 +92,22 @@ int list_plugins(const std::string& topic) {
     bool any = false;
     for (const auto& [category, types] : registry.types()) {
         for (const auto& [name, info] : types) {
-            if (!topic.empty() && topic != name && topic != category) continue;
+            if (!topic.empty() && topic != name && topic != category)
+                continue;
             const auto* lib = registry.library_of(category, name);
-            std::cout << swell::describe_type(info, lib ? lib->file.filename().string() : "?") << "\n";
+            std::cout << swell::describe_type(info, lib ? lib->file.filename().string() : "?")
+                      << "\n";
             any = true;
         }
     }
     if (!any && !topic.empty()) {
         std::vector<std::string> known = registry.known_types("");
-        for (const auto& [category, types] : registry.types()) known.push_back(category);
+        for (const auto& [category, types] : registry.types())
+            known.push_back(category);
         throw swell::InputError("no plugin type or category '" + topic + "'");
     }
-    if (!any) std::cout << "no plugins found\n";
+    if (!any)
+        std::cout << "no plugins found\n";
     return swell::exit_code::ok;
 }
 
@@ -101,7 +117,8 @@ int run(int argc, char** argv) {
         return swell::exit_code::ok;
     }
     if (argc >= 2 && std::strcmp(argv[1], "--version") == 0) {
-        std::cout << "swell " << SWELL_SDK_VERSION_STRING << " (plugin ABI " << SWELL_PLUGIN_ABI_VERSION << ")\n";
+        std::cout << "swell " << SWELL_SDK_VERSION_STRING << " (plugin ABI "
+                  << SWELL_PLUGIN_ABI_VERSION << ")\n";
         return swell::exit_code::ok;
     }
     Arguments a = parse(argc, argv);
@@ -124,20 +141,25 @@ int run(int argc, char** argv) {
         } else {
             const auto& p = simulation.particles();
             std::cout << a.scene << ": valid; " << p.dimension() << "D, " << p.size() << " points ("
-                      << p.count(swell::Kind::Fluid) << " fluid, " << p.count(swell::Kind::Wall) << " wall, "
-                      << p.count(swell::Kind::Rigid) << " rigid, " << p.count(swell::Kind::Ghost) << " ghost)\n";
+                      << p.count(swell::Kind::Fluid) << " fluid, " << p.count(swell::Kind::Wall)
+                      << " wall, " << p.count(swell::Kind::Rigid) << " rigid, "
+                      << p.count(swell::Kind::Ghost) << " ghost)\n";
         }
         return swell::exit_code::ok;
     }
-    if (a.command == "plugins") return list_plugins(a.topic);
+    if (a.command == "plugins")
+        return list_plugins(a.topic);
     if (a.command == "schema" || a.command == "docs") {
         swell::PluginRegistry registry(swell::PluginRegistry::default_search_path());
         registry.load_all();
-        if (a.command == "schema") std::cout << swell::scene_json_schema(registry).dump(2) << "\n";
-        else std::cout << swell::scene_reference_markdown(registry);
+        if (a.command == "schema")
+            std::cout << swell::scene_json_schema(registry).dump(2) << "\n";
+        else
+            std::cout << swell::scene_reference_markdown(registry);
         return swell::exit_code::ok;
     }
-    throw swell::InputError("unknown command '" + a.command + "'; commands: run, validate, plugins, schema, docs");
+    throw swell::InputError("unknown command '" + a.command +
+                            "'; commands: run, validate, plugins, schema, docs");
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 namespace swell {
 
 void update_pressure(ParticleStore& particles, const EquationOfState& eos) {
-    eos.pressure(particles.scalar(field::density), particles.scalar(field::pressure), particles.size());
+    eos.pressure(particles.scalar(field::density), particles.scalar(field::pressure),
+                 particles.size());
 }
 
 void compute_fluid_rates(ParticleStore& particles, const CellList& cells, const KernelTable& kernel,
@@ -24,7 +25,8 @@ void compute_fluid_rates(ParticleStore& particles, const CellList& cells, const 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const bool is_fluid = kind[i] == Kind::Fluid;
-        if (!is_fluid && kind[i] != Kind::Wall) continue;
+        if (!is_fluid && kind[i] != Kind::Wall)
+            continue;
         const double ui = u.c[0][i], vi = u.c[1][i], wi = dim == 3 ? u.c[2][i] : 0.0;
         const double pi_over_rho2 = p[i] / (rho[i] * rho[i]);
         double continuity = 0, ax = 0, ay = 0, az = 0;
@@ -36,7 +38,8 @@ void compute_fluid_rates(ParticleStore& particles, const CellList& cells, const 
                                      const double du = ui - u.c[0][j], dv = vi - u.c[1][j];
                                      const double dw = dim == 3 ? wi - u.c[2][j] : 0.0;
                                      continuity += m[j] / rho[j] * (du * gx + dv * gy + dw * gz);
-                                     const double s = m[j] * (pi_over_rho2 + p[j] / (rho[j] * rho[j]));
+                                     const double s =
+                                         m[j] * (pi_over_rho2 + p[j] / (rho[j] * rho[j]));
                                      ax -= s * gx;
                                      ay -= s * gy;
                                      az -= s * gz;
@@ -45,9 +48,11 @@ void compute_fluid_rates(ParticleStore& particles, const CellList& cells, const 
         if (is_fluid) {
             a.c[0][i] = ax + gravity[0];
             a.c[1][i] = ay + gravity[1];
-            if (dim == 3) a.c[2][i] = az + gravity[2];
+            if (dim == 3)
+                a.c[2][i] = az + gravity[2];
         } else {
-            for (int d = 0; d < dim; ++d) a.c[d][i] = 0;
+            for (int d = 0; d < dim; ++d)
+                a.c[d][i] = 0;
         }
     }
 }

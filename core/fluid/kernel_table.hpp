@@ -14,7 +14,7 @@
 namespace swell {
 
 class KernelTable {
-public:
+  public:
     KernelTable() = default;
     KernelTable(const Kernel& kernel, double h, int dimension, int intervals = 4096);
 
@@ -36,7 +36,7 @@ public:
         f = f_[k] + t * (f_[k + 1] - f_[k]);
     }
 
-private:
+  private:
     double h_ = 0, radius_ = 0, inverse_dr_ = 0;
     int intervals_ = 0;
     std::vector<double> w_, f_;

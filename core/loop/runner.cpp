@@ -26,7 +26,8 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file) {
     auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
     console->set_pattern("%^%l%$: %v");
     console->set_level(spdlog::level::info);
-    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(), /*truncate=*/true);
+    auto file =
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(), /*truncate=*/true);
     file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] %l: %v");
     auto logger = std::make_shared<spdlog::logger>("run", spdlog::sinks_init_list{console, file});
     logger->set_level(spdlog::level::info);
@@ -35,20 +36,22 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file) {
 }
 
 class SeriesCsv {
-public:
+  public:
     explicit SeriesCsv(const fs::path& file) : out_(file) {
-        out_ << "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_energy,"
+        out_ << "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
+                "energy,"
                 "max_density_deviation\n";
     }
     void write(const Simulation& s) {
         const auto& p = s.particles();
-        out_ << s.time() << ',' << s.steps() << ',' << p.count(Kind::Fluid) << ',' << p.count(Kind::Wall) << ','
-             << p.count(Kind::Ghost) << ',' << p.count(Kind::Rigid) << ',' << s.total_mass() << ','
-             << s.kinetic_energy() << ',' << s.max_density_deviation() << '\n';
+        out_ << s.time() << ',' << s.steps() << ',' << p.count(Kind::Fluid) << ','
+             << p.count(Kind::Wall) << ',' << p.count(Kind::Ghost) << ',' << p.count(Kind::Rigid)
+             << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
+             << s.max_density_deviation() << '\n';
         out_.flush();
     }
 
-private:
+  private:
     std::ofstream out_;
 };
 
@@ -60,25 +63,30 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     result.folder = options.out.empty() ? fs::path("runs") / name : options.out;
     std::error_code ec;
     fs::create_directories(result.folder, ec);
-    if (ec) throw InputError("cannot create run folder " + result.folder.string() + ": " + ec.message());
+    if (ec)
+        throw InputError("cannot create run folder " + result.folder.string() + ": " +
+                         ec.message());
 
     // What the run used, before anything else can fail: a figure from this
     // folder can always be reproduced with `swell run scene.resolved.json`.
     write_file_atomically(result.folder / "scene.resolved.json", scene.resolved.dump(2) + "\n");
     auto log = make_logger(result.folder / "log.txt");
-    log->info("swell {} running scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING, name, scene.source.file,
-              result.folder.string());
+    log->info("swell {} running scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING, name,
+              scene.source.file, result.folder.string());
 
     Simulation simulation(scene);
     const auto& p = simulation.particles();
-    log->info("{}D, {} points: {} fluid, {} wall, {} rigid, {} ghost; fields: {}", p.dimension(), p.size(),
-              p.count(Kind::Fluid), p.count(Kind::Wall), p.count(Kind::Rigid), p.count(Kind::Ghost), [&] {
+    log->info("{}D, {} points: {} fluid, {} wall, {} rigid, {} ghost; fields: {}", p.dimension(),
+              p.size(), p.count(Kind::Fluid), p.count(Kind::Wall), p.count(Kind::Rigid),
+              p.count(Kind::Ghost), [&] {
                   std::string f;
-                  for (const auto& n : p.field_names()) f += (f.empty() ? "" : ", ") + n;
+                  for (const auto& n : p.field_names())
+                      f += (f.empty() ? "" : ", ") + n;
                   return f;
               }());
     std::string phases;
-    for (const auto& ph : simulation.phases()) phases += (phases.empty() ? "" : " -> ") + ph;
+    for (const auto& ph : simulation.phases())
+        phases += (phases.empty() ? "" : " -> ") + ph;
     log->info("phases per step: {}", phases);
     for (const auto& lib : scene.registry->loaded_libraries())
         log->info("plugin library {} {} ({})", lib.name, lib.version, lib.file.string());
@@ -88,9 +96,10 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         const double limit = std::min(limits.acoustic, limits.force);
         if (simulation.time_step() > limit) {
             std::ostringstream m;
-            m << "/time/step " << simulation.time_step() << " s exceeds the stability limit " << limit
-              << " s (" << limits.text << ")";
-            if (options.strict) throw InputError(m.str() + "; refused because of --strict");
+            m << "/time/step " << simulation.time_step() << " s exceeds the stability limit "
+              << limit << " s (" << limits.text << ")";
+            if (options.strict)
+                throw InputError(m.str() + "; refused because of --strict");
             log->warn("{}", m.str());
         } else {
             log->info("time step {} s within the limits: {}", simulation.time_step(), limits.text);
@@ -102,21 +111,27 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     const bool vtk = output["vtk"].get<bool>();
     VtkSeries frames(result.folder);
     SeriesCsv series(result.folder / "series.csv");
-    Progress progress(simulation.end_time(), output["progress_seconds"].get<double>(), options.quiet);
+    Progress progress(simulation.end_time(), output["progress_seconds"].get<double>(),
+                      options.quiet);
 
     const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     // Frames at t = 0, every `frame_every` of simulated time, and at the end.
     double next_frame = 0;
     long long last_written_step = -1;
     auto write_outputs = [&](bool force) {
         const bool due = frame_every > 0 && simulation.time() + 1e-9 * frame_every >= next_frame;
-        if (!(force || due) || last_written_step == simulation.steps()) return;
-        if (vtk) frames.write_frame(simulation.particles(), simulation.time());
+        if (!(force || due) || last_written_step == simulation.steps())
+            return;
+        if (vtk)
+            frames.write_frame(simulation.particles(), simulation.time());
         series.write(simulation);
         last_written_step = simulation.steps();
         if (frame_every > 0)
-            while (next_frame <= simulation.time() + 1e-9 * frame_every) next_frame += frame_every;
+            while (next_frame <= simulation.time() + 1e-9 * frame_every)
+                next_frame += frame_every;
     };
 
     std::string failure;
@@ -135,7 +150,8 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         // The command line prints the failure as its last line; the log file keeps it too.
         log->sinks().front()->set_level(spdlog::level::off);
         log->error("{}", failure);
-        if (vtk) frames.write_frame(simulation.particles(), simulation.time());  // the state that failed
+        if (vtk)
+            frames.write_frame(simulation.particles(), simulation.time());  // the state that failed
     }
 
     result.steps = simulation.steps();
@@ -143,23 +159,28 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     Json summary;
     summary["scene"] = name;
     summary["status"] = failure.empty() ? "finished" : "failed";
-    if (!failure.empty()) summary["error"] = failure;
+    if (!failure.empty())
+        summary["error"] = failure;
     summary["steps"] = result.steps;
     summary["simulated_time"] = simulation.time();
     summary["wall_seconds"] = result.wall_seconds;
     summary["points"] = simulation.particles().size();
     summary["particle_steps_per_second"] =
-        result.wall_seconds > 0 ? static_cast<double>(simulation.particles().size()) * result.steps / result.wall_seconds
+        result.wall_seconds > 0 ? static_cast<double>(simulation.particles().size()) *
+                                      result.steps / result.wall_seconds
                                 : 0.0;
     summary["max_density_deviation"] = simulation.max_density_deviation();
     summary["frames"] = frames.frames();
     Json phase_seconds = Json::object();
-    for (const auto& [phase, seconds] : simulation.clock().seconds()) phase_seconds[phase] = seconds;
+    for (const auto& [phase, seconds] : simulation.clock().seconds())
+        phase_seconds[phase] = seconds;
     summary["phase_seconds"] = phase_seconds;
     write_file_atomically(result.folder / "summary.json", summary.dump(2) + "\n");
-    log->info("{} steps in {:.2f} s ({:.3g} particle-steps/s); results in {}", result.steps, result.wall_seconds,
-              summary["particle_steps_per_second"].get<double>(), result.folder.string());
-    if (!failure.empty()) throw RunError(failure);
+    log->info("{} steps in {:.2f} s ({:.3g} particle-steps/s); results in {}", result.steps,
+              result.wall_seconds, summary["particle_steps_per_second"].get<double>(),
+              result.folder.string());
+    if (!failure.empty())
+        throw RunError(failure);
     return result;
 }
 

@@ -17,12 +17,13 @@ namespace {
 // Makes the plugin object the scene describes at `pointer`; a plugin's refusal
 // is reported at that place in the scene.
 template <class Interface>
-std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& pointer, PluginContext context) {
+std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& pointer,
+                                     PluginContext context) {
     const Json& value = scene.resolved[Json::json_pointer(pointer)];
     context.pointer = pointer;
     try {
-        return scene.registry->create<Interface>(value["type"].get<std::string>(), Parameters(value, pointer),
-                                                 context);
+        return scene.registry->create<Interface>(value["type"].get<std::string>(),
+                                                 Parameters(value, pointer), context);
     } catch (const InputError& e) {
         scene.source.fail(pointer, e.what());
     }
@@ -30,7 +31,8 @@ std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& poin
 
 Eigen::Vector3d to_vector(const Json& array) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < array.size() && i < 3; ++i) v[static_cast<int>(i)] = array[i].get<double>();
+    for (std::size_t i = 0; i < array.size() && i < 3; ++i)
+        v[static_cast<int>(i)] = array[i].get<double>();
     return v;
 }
 }  // namespace
@@ -75,11 +77,13 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         particles_.declare_scalar(field::mass, fluid_->point_mass);
 
         for (std::size_t b = 0; b < f["blocks"].size(); ++b)
-            add_box_points(scene.source, f["blocks"][b], Kind::Fluid, "/fluid/blocks/" + std::to_string(b));
+            add_box_points(scene.source, f["blocks"][b], Kind::Fluid,
+                           "/fluid/blocks/" + std::to_string(b));
         for (std::size_t w = 0; w < s["walls"].size(); ++w)
             add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
-        phases_ = {"boundaries (before forces)", "neighbour search", "fluid rates", "integration",
-                   "boundaries (after integration)", "health checks"};
+        phases_ = {
+            "boundaries (before forces)",     "neighbour search", "fluid rates", "integration",
+            "boundaries (after integration)", "health checks"};
     } else {
         phases_ = {"boundaries (before forces)", "boundaries (after integration)"};
     }
@@ -94,7 +98,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         }
         domain_open_ = domain_open_ || boundaries_.back()->opens_domain();
     }
-    if (fluid_) update_pressure(particles_, *fluid_->eos);
+    if (fluid_)
+        update_pressure(particles_, *fluid_->eos);
 }
 
 void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind kind,
@@ -102,7 +107,8 @@ void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind
     const auto points = fill_box(to_vector(box["min"]), to_vector(box["max"]), fluid_->spacing,
                                  particles_.dimension());
     if (points.empty())
-        source.fail(pointer, "expected a box at least one spacing (" + Json(fluid_->spacing).dump() +
+        source.fail(pointer, "expected a box at least one spacing (" +
+                                 Json(fluid_->spacing).dump() +
                                  ") wide along every axis, found one that holds no point");
     const std::size_t first = particles_.add_points(points.size(), kind);
     const Eigen::Vector3d velocity = to_vector(box["velocity"]);
@@ -128,14 +134,16 @@ StepContext Simulation::context() {
 
 Simulation::StepLimits Simulation::step_limits() const {
     StepLimits limits;
-    if (!fluid_) return limits;
+    if (!fluid_)
+        return limits;
     const int dim = particles_.dimension();
     const ConstVectorColumns u = particles_.vector(field::velocity);
     const ConstVectorColumns a = particles_.vector(field::acceleration);
     double u_max = 0, a_max = 0;
     const Kind* kind = particles_.kind();
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall) continue;
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
+            continue;
         double u2 = 0, a2 = 0;
         for (int d = 0; d < dim; ++d) {
             u2 += u.c[d][i] * u.c[d][i];
@@ -149,38 +157,45 @@ Simulation::StepLimits Simulation::step_limits() const {
     limits.acoustic = 0.25 * fluid_->h / (c + u_max);
     limits.force = a_max > 0 ? 0.25 * std::sqrt(fluid_->h / a_max) : INFINITY;
     std::ostringstream text;
-    text << std::setprecision(4) << "acoustic 0.25 h/(c + |u|max) = 0.25*" << fluid_->h << "/(" << c << " + "
-         << u_max << ") = " << limits.acoustic << " s; force 0.25 sqrt(h/|a|max) = 0.25 sqrt(" << fluid_->h << "/"
-         << a_max << ") = " << limits.force << " s; h is the smoothing length";
+    text << std::setprecision(4) << "acoustic 0.25 h/(c + |u|max) = 0.25*" << fluid_->h << "/(" << c
+         << " + " << u_max << ") = " << limits.acoustic
+         << " s; force 0.25 sqrt(h/|a|max) = 0.25 sqrt(" << fluid_->h << "/" << a_max
+         << ") = " << limits.force << " s; h is the smoothing length";
     limits.text = text.str();
     return limits;
 }
 
 double Simulation::kinetic_energy() const {
-    if (!fluid_) return 0;
+    if (!fluid_)
+        return 0;
     const ConstVectorColumns u = particles_.vector(field::velocity);
     const double* m = particles_.scalar(field::mass);
     double e = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (particles_.kind()[i] != Kind::Fluid) continue;
+        if (particles_.kind()[i] != Kind::Fluid)
+            continue;
         double u2 = 0;
-        for (int d = 0; d < particles_.dimension(); ++d) u2 += u.c[d][i] * u.c[d][i];
+        for (int d = 0; d < particles_.dimension(); ++d)
+            u2 += u.c[d][i] * u.c[d][i];
         e += 0.5 * m[i] * u2;
     }
     return e;
 }
 
 double Simulation::total_mass() const {
-    if (!fluid_) return 0;
+    if (!fluid_)
+        return 0;
     const double* m = particles_.scalar(field::mass);
     double total = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i)
-        if (particles_.kind()[i] == Kind::Fluid) total += m[i];
+        if (particles_.kind()[i] == Kind::Fluid)
+            total += m[i];
     return total;
 }
 
 double Simulation::max_density_deviation() const {
-    if (!fluid_) return 0;
+    if (!fluid_)
+        return 0;
     const double* rho = particles_.scalar(field::density);
     double worst = 0;
     for (std::size_t i = 0; i < particles_.size(); ++i)

@@ -31,16 +31,16 @@ struct FluidModel {
 
 // Wall time spent in each named phase of the loop.
 class PhaseClock {
-public:
+  public:
     void add(const std::string& phase, double seconds) { seconds_[phase] += seconds; }
     const std::map<std::string, double>& seconds() const { return seconds_; }
 
-private:
+  private:
     std::map<std::string, double> seconds_;
 };
 
 class Simulation {
-public:
+  public:
     // Builds the store and every model the scene names, and nothing else.
     // Throws InputError (the scene or a plugin is wrong).
     explicit Simulation(LoadedScene& scene);
@@ -74,9 +74,10 @@ public:
     double total_mass() const;
     double max_density_deviation() const;  // max |rho/rho0 - 1| over fluid points
 
-private:
+  private:
     StepContext context();
-    void add_box_points(const SceneSource& source, const Json& box, Kind kind, const std::string& pointer);
+    void add_box_points(const SceneSource& source, const Json& box, Kind kind,
+                        const std::string& pointer);
 
     // The phases of one step (time_loop.cpp).
     void apply_boundaries_before_forces();

@@ -17,14 +17,16 @@ namespace swell {
 namespace {
 // Times a phase: PhaseTimer t(clock, "name"); the phase's work; end of scope.
 class PhaseTimer {
-public:
+  public:
     PhaseTimer(PhaseClock& clock, const char* phase)
         : clock_(clock), phase_(phase), start_(std::chrono::steady_clock::now()) {}
     ~PhaseTimer() {
-        clock_.add(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+        clock_.add(
+            phase_,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
     }
 
-private:
+  private:
     PhaseClock& clock_;
     const char* phase_;
     std::chrono::steady_clock::time_point start_;
@@ -32,26 +34,29 @@ private:
 }  // namespace
 
 void Simulation::step() {
-    apply_boundaries_before_forces();      // 1. spawn, convert and remove points
-    find_neighbours();                     // 2. cell lists over all points
-    compute_rates();                       // 3. EOS, density rates, accelerations
+    apply_boundaries_before_forces();  // 1. spawn, convert and remove points
+    find_neighbours();                 // 2. cell lists over all points
+    compute_rates();                   // 3. EOS, density rates, accelerations
     // 4-5. rigid bodies and controllers join here (issues 4 and 5).
     integrate();                           // 6. leapfrog
     apply_boundaries_after_integration();  // wrap periodic axes, freeze ghosts
     time_ += dt_;
     ++step_;
-    check_health();                        // 7. stop on NaN, density out of band, lost points
+    check_health();  // 7. stop on NaN, density out of band, lost points
 }
 
 void Simulation::apply_boundaries_before_forces() {
-    if (boundaries_.empty()) return;
+    if (boundaries_.empty())
+        return;
     PhaseTimer timer(clock_, "boundaries");
     StepContext c = context();
-    for (auto& b : boundaries_) b->before_forces(c);
+    for (auto& b : boundaries_)
+        b->before_forces(c);
 }
 
 void Simulation::find_neighbours() {
-    if (!fluid_) return;
+    if (!fluid_)
+        return;
     PhaseTimer timer(clock_, "neighbour search");
     try {
         cells_.build(particles_, domain_, fluid_->table.radius());
@@ -62,27 +67,32 @@ void Simulation::find_neighbours() {
 }
 
 void Simulation::compute_rates() {
-    if (!fluid_) return;
+    if (!fluid_)
+        return;
     PhaseTimer timer(clock_, "fluid rates");
     update_pressure(particles_, *fluid_->eos);
     compute_fluid_rates(particles_, cells_, fluid_->table, gravity_);
 }
 
 void Simulation::integrate() {
-    if (!fluid_) return;
+    if (!fluid_)
+        return;
     PhaseTimer timer(clock_, "integration");
     leapfrog_step(particles_, dt_, step_ == 0);
 }
 
 void Simulation::apply_boundaries_after_integration() {
-    if (boundaries_.empty()) return;
+    if (boundaries_.empty())
+        return;
     PhaseTimer timer(clock_, "boundaries");
     StepContext c = context();
-    for (auto& b : boundaries_) b->after_integration(c);
+    for (auto& b : boundaries_)
+        b->after_integration(c);
 }
 
 void Simulation::check_health() {
-    if (!fluid_) return;
+    if (!fluid_)
+        return;
     PhaseTimer timer(clock_, "health checks");
     const int dim = particles_.dimension();
     const ConstVectorColumns x = particles_.vector(field::position);
@@ -95,37 +105,46 @@ void Simulation::check_health() {
         std::ostringstream m;
         m << "run stopped at step " << step_ << ", t = " << time_ << " s: " << to_string(kind[i])
           << " point " << particles_.id()[i] << " at (";
-        for (int d = 0; d < dim; ++d) m << (d ? ", " : "") << x.c[d][i];
+        for (int d = 0; d < dim; ++d)
+            m << (d ? ", " : "") << x.c[d][i];
         m << "): " << what;
         // Name the likely cause: a step over the stability limits is the usual one.
         const StepLimits limits = step_limits();
         const double limit = std::min(limits.acoustic, limits.force);
         if (std::isfinite(limit) && dt_ > limit)
-            m << "; likely cause: the time step " << dt_ << " s exceeds the stability limit " << limit
-              << " s (" << limits.text << ")";
+            m << "; likely cause: the time step " << dt_ << " s exceeds the stability limit "
+              << limit << " s (" << limits.text << ")";
         else
-            m << "; likely cause: a pressure wave from the initial state or boundaries too close to "
-                 "the fluid (the time step " << dt_ << " s is within the limits: " << limits.text << ")";
+            m << "; likely cause: a pressure wave from the initial state or boundaries too close "
+                 "to "
+                 "the fluid (the time step "
+              << dt_ << " s is within the limits: " << limits.text << ")";
         throw RunError(m.str());
     };
 
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall) continue;
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
+            continue;
         bool finite = std::isfinite(rho[i]);
-        for (int d = 0; d < dim; ++d) finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
-        if (!finite) fail(i, "position, velocity or density is not finite (NaN or Inf)");
+        for (int d = 0; d < dim; ++d)
+            finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
+        if (!finite)
+            fail(i, "position, velocity or density is not finite (NaN or Inf)");
         const double ratio = rho[i] / rho0;
         if (ratio > max_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() + " above /checks/max_density_ratio " +
-                        Json(max_density_ratio_).dump());
+            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() +
+                        " above /checks/max_density_ratio " + Json(max_density_ratio_).dump());
         if (ratio < min_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() + " below /checks/min_density_ratio " +
-                        Json(min_density_ratio_).dump());
+            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() +
+                        " below /checks/min_density_ratio " + Json(min_density_ratio_).dump());
         if (!domain_open_ && kind[i] == Kind::Fluid) {
             Eigen::Vector3d p = Eigen::Vector3d::Zero();
-            for (int d = 0; d < dim; ++d) p[d] = x.c[d][i];
+            for (int d = 0; d < dim; ++d)
+                p[d] = x.c[d][i];
             if (!domain_.contains(p))
-                fail(i, "the point left the closed domain (no boundary condition of the scene lets points out)");
+                fail(i,
+                     "the point left the closed domain (no boundary condition of the scene lets "
+                     "points out)");
         }
     }
 }

@@ -14,7 +14,7 @@
 namespace swell {
 
 class CellList {
-public:
+  public:
     // Bins every point of `particles`. Non-periodic axes span the points'
     // bounding box; periodic axes span the domain.
     void build(const ParticleStore& particles, const Domain& domain, double radius);
@@ -26,21 +26,22 @@ public:
 
     std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
-private:
+  private:
     int dimension_ = 3;
     double radius_ = 0, radius2_ = 0;
     std::array<int, 3> cells_{1, 1, 1};
     std::array<double, 3> origin_{0, 0, 0}, inverse_edge_{0, 0, 0}, period_{0, 0, 0};
     std::array<bool, 3> periodic_{false, false, false};
-    std::vector<std::uint32_t> cell_of_;      // per point
-    std::vector<std::uint32_t> cell_start_;   // per cell, into sorted_
-    std::vector<std::uint32_t> sorted_;       // point indices ordered by cell
+    std::vector<std::uint32_t> cell_of_;     // per point
+    std::vector<std::uint32_t> cell_start_;  // per cell, into sorted_
+    std::vector<std::uint32_t> sorted_;      // point indices ordered by cell
 
     int coordinate(double x, int axis) const {
         int c = static_cast<int>(std::floor((x - origin_[axis]) * inverse_edge_[axis]));
         if (periodic_[axis]) {
             c %= cells_[axis];
-            if (c < 0) c += cells_[axis];
+            if (c < 0)
+                c += cells_[axis];
         } else {
             c = c < 0 ? 0 : (c >= cells_[axis] ? cells_[axis] - 1 : c);
         }
@@ -52,35 +53,47 @@ private:
 template <class Visit>
 void CellList::for_each_neighbour(std::size_t i, const ConstVectorColumns& x, Visit&& visit) const {
     int ci[3] = {0, 0, 0};
-    for (int d = 0; d < dimension_; ++d) ci[d] = coordinate(x.c[d][i], d);
+    for (int d = 0; d < dimension_; ++d)
+        ci[d] = coordinate(x.c[d][i], d);
     const int reach_z = dimension_ == 3 ? 1 : 0;
     const double xi = x.c[0][i], yi = x.c[1][i], zi = dimension_ == 3 ? x.c[2][i] : 0.0;
     for (int oz = -reach_z; oz <= reach_z; ++oz) {
         int cz = ci[2] + oz;
         if (dimension_ == 3) {
-            if (periodic_[2]) cz = (cz + cells_[2]) % cells_[2];
-            else if (cz < 0 || cz >= cells_[2]) continue;
+            if (periodic_[2])
+                cz = (cz + cells_[2]) % cells_[2];
+            else if (cz < 0 || cz >= cells_[2])
+                continue;
         }
         for (int oy = -1; oy <= 1; ++oy) {
             int cy = ci[1] + oy;
-            if (periodic_[1]) cy = (cy + cells_[1]) % cells_[1];
-            else if (cy < 0 || cy >= cells_[1]) continue;
+            if (periodic_[1])
+                cy = (cy + cells_[1]) % cells_[1];
+            else if (cy < 0 || cy >= cells_[1])
+                continue;
             for (int ox = -1; ox <= 1; ++ox) {
                 int cx = ci[0] + ox;
-                if (periodic_[0]) cx = (cx + cells_[0]) % cells_[0];
-                else if (cx < 0 || cx >= cells_[0]) continue;
+                if (periodic_[0])
+                    cx = (cx + cells_[0]) % cells_[0];
+                else if (cx < 0 || cx >= cells_[0])
+                    continue;
                 const std::size_t cell =
                     (static_cast<std::size_t>(cz) * cells_[1] + cy) * cells_[0] + cx;
                 for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
                     const std::uint32_t j = sorted_[k];
-                    if (j == i) continue;
+                    if (j == i)
+                        continue;
                     double dx = xi - x.c[0][j], dy = yi - x.c[1][j];
                     double dz = dimension_ == 3 ? zi - x.c[2][j] : 0.0;
-                    if (periodic_[0]) dx -= period_[0] * std::nearbyint(dx / period_[0]);
-                    if (periodic_[1]) dy -= period_[1] * std::nearbyint(dy / period_[1]);
-                    if (periodic_[2]) dz -= period_[2] * std::nearbyint(dz / period_[2]);
+                    if (periodic_[0])
+                        dx -= period_[0] * std::nearbyint(dx / period_[0]);
+                    if (periodic_[1])
+                        dy -= period_[1] * std::nearbyint(dy / period_[1]);
+                    if (periodic_[2])
+                        dz -= period_[2] * std::nearbyint(dz / period_[2]);
                     const double r2 = dx * dx + dy * dy + dz * dz;
-                    if (r2 < radius2_) visit(j, dx, dy, dz, std::sqrt(r2));
+                    if (r2 < radius2_)
+                        visit(j, dx, dy, dz, std::sqrt(r2));
                 }
             }
         }

@@ -11,14 +11,18 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
     temporary += ".tmp";
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw RunError("cannot write " + temporary.string());
+        if (!out)
+            throw RunError("cannot write " + temporary.string());
         out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
         out.flush();
-        if (!out) throw RunError("writing " + temporary.string() + " failed (disk full?)");
+        if (!out)
+            throw RunError("writing " + temporary.string() + " failed (disk full?)");
     }
     std::error_code ec;
     std::filesystem::rename(temporary, file, ec);
-    if (ec) throw RunError("cannot rename " + temporary.string() + " to " + file.string() + ": " + ec.message());
+    if (ec)
+        throw RunError("cannot rename " + temporary.string() + " to " + file.string() + ": " +
+                       ec.message());
 }
 
 }  // namespace swell

@@ -8,12 +8,12 @@
 namespace swell {
 
 class Progress {
-public:
+  public:
     Progress(double end_time, double interval_seconds, bool quiet);
     void update(double time, long long steps, bool force = false);
     void finish(double time, long long steps);
 
-private:
+  private:
     double end_time_, interval_;
     bool quiet_, terminal_;
     std::chrono::steady_clock::time_point start_, last_;

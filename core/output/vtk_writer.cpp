@@ -11,13 +11,14 @@ namespace swell {
 namespace {
 
 class AppendedArrays {
-public:
+  public:
     template <class T>
     std::string add(const std::string& name, const char* vtk_type, int components,
                     const std::vector<T>& values) {
         std::ostringstream header;
-        header << "<DataArray type=\"" << vtk_type << "\" Name=\"" << name << "\" NumberOfComponents=\""
-               << components << "\" format=\"appended\" offset=\"" << data_.size() << "\"/>\n";
+        header << "<DataArray type=\"" << vtk_type << "\" Name=\"" << name
+               << "\" NumberOfComponents=\"" << components << "\" format=\"appended\" offset=\""
+               << data_.size() << "\"/>\n";
         const std::uint64_t bytes = values.size() * sizeof(T);
         data_.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
         data_.append(reinterpret_cast<const char*>(values.data()), bytes);
@@ -25,7 +26,7 @@ public:
     }
     const std::string& data() const { return data_; }
 
-private:
+  private:
     std::string data_;
 };
 
@@ -40,14 +41,16 @@ void VtkSeries::write_frame(const ParticleStore& particles, double time) {
         std::vector<double> v(3 * n, 0.0);
         ConstVectorColumns c = particles.vector(name);
         for (std::size_t i = 0; i < n; ++i)
-            for (int d = 0; d < dim; ++d) v[3 * i + d] = c.c[d][i];
+            for (int d = 0; d < dim; ++d)
+                v[3 * i + d] = c.c[d][i];
         return v;
     };
 
     std::string points = arrays.add("position", "Float64", 3, vector3("position"));
     std::string point_data;
     for (const auto& name : particles.field_names()) {
-        if (name == "position") continue;
+        if (name == "position")
+            continue;
         if (particles.is_vector(name)) {
             point_data += arrays.add(name, "Float64", 3, vector3(name));
         } else {
@@ -56,9 +59,11 @@ void VtkSeries::write_frame(const ParticleStore& particles, double time) {
         }
     }
     std::vector<std::uint8_t> kinds(n);
-    for (std::size_t i = 0; i < n; ++i) kinds[i] = static_cast<std::uint8_t>(particles.kind()[i]);
+    for (std::size_t i = 0; i < n; ++i)
+        kinds[i] = static_cast<std::uint8_t>(particles.kind()[i]);
     point_data += arrays.add("kind", "UInt8", 1, kinds);
-    point_data += arrays.add("id", "UInt64", 1, std::vector<std::uint64_t>(particles.id(), particles.id() + n));
+    point_data += arrays.add("id", "UInt64", 1,
+                             std::vector<std::uint64_t>(particles.id(), particles.id() + n));
 
     std::vector<std::int64_t> connectivity(n), offsets(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -78,9 +83,12 @@ void VtkSeries::write_frame(const ParticleStore& particles, double time) {
            "format=\"ascii\">"
         << time << "</DataArray></FieldData>\n"
         << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
-        << "<Points>\n" << points << "</Points>\n"
-        << "<PointData>\n" << point_data << "</PointData>\n"
-        << "<Cells>\n" << cells << "</Cells>\n"
+        << "<Points>\n"
+        << points << "</Points>\n"
+        << "<PointData>\n"
+        << point_data << "</PointData>\n"
+        << "<Cells>\n"
+        << cells << "</Cells>\n"
         << "</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
     std::string contents = xml.str();
     contents += arrays.data();

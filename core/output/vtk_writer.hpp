@@ -13,14 +13,14 @@
 namespace swell {
 
 class VtkSeries {
-public:
+  public:
     explicit VtkSeries(std::filesystem::path folder) : folder_(std::move(folder)) {}
     // Writes frames/frame_NNNNNN.vtu with position, every other field, kind and
     // id, and rewrites the .pvd collection.
     void write_frame(const ParticleStore& particles, double time);
     std::size_t frames() const { return entries_.size(); }
 
-private:
+  private:
     std::filesystem::path folder_;
     std::vector<std::pair<double, std::string>> entries_;
 };

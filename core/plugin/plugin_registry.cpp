@@ -31,7 +31,7 @@ fs::path executable_directory() {
 // Collects the types a library registers, refusing a second registration of
 // the same name within one library.
 class CollectingRegistrar : public Registrar {
-public:
+  public:
     explicit CollectingRegistrar(std::string library) : library_(std::move(library)) {}
     void add_type(TypeInfo info) override {
         for (const auto& t : collected)
@@ -45,7 +45,7 @@ public:
     }
     std::vector<TypeInfo> collected;
 
-private:
+  private:
     std::string library_;
 };
 
@@ -65,29 +65,36 @@ std::vector<fs::path> PluginRegistry::default_search_path() {
         std::size_t start = 0;
         while (start <= list.size()) {
             std::size_t end = list.find(':', start);
-            if (end == std::string::npos) end = list.size();
-            if (end > start) path.emplace_back(list.substr(start, end - start));
+            if (end == std::string::npos)
+                end = list.size();
+            if (end > start)
+                path.emplace_back(list.substr(start, end - start));
             start = end + 1;
         }
     }
     fs::path exe_dir = executable_directory();
-    if (!exe_dir.empty()) path.push_back((exe_dir / ".." / "lib" / "swell" / "plugins").lexically_normal());
+    if (!exe_dir.empty())
+        path.push_back((exe_dir / ".." / "lib" / "swell" / "plugins").lexically_normal());
     return path;
 }
 
 void PluginRegistry::scan_manifests() {
-    if (scanned_) return;
+    if (scanned_)
+        return;
     scanned_ = true;
     for (const fs::path& dir : search_path_) {
         std::error_code ec;
-        if (!fs::is_directory(dir, ec)) continue;
+        if (!fs::is_directory(dir, ec))
+            continue;
         std::vector<fs::path> files;
         for (const auto& entry : fs::directory_iterator(dir, ec))
-            if (entry.path().extension() == manifest_extension) files.push_back(entry.path());
+            if (entry.path().extension() == manifest_extension)
+                files.push_back(entry.path());
         std::sort(files.begin(), files.end());  // a stable order, whatever the file system's
         for (const fs::path& file : files) {
             std::ifstream in(file);
-            nlohmann::json manifest = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+            nlohmann::json manifest =
+                nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
             if (manifest.is_discarded() || !manifest.is_object() || !manifest.contains("library") ||
                 !manifest["library"].is_string() || !manifest.contains("provides") ||
                 !manifest["provides"].is_object())
@@ -100,7 +107,8 @@ void PluginRegistry::scan_manifests() {
                 if (!names.is_array())
                     throw InputError("plugin manifest " + file.string() + ": provides/" + category +
                                      " must be an array of type names");
-                for (const auto& n : names) index_[{category, n.get<std::string>()}].push_back(entry);
+                for (const auto& n : names)
+                    index_[{category, n.get<std::string>()}].push_back(entry);
             }
         }
     }
@@ -110,37 +118,44 @@ std::vector<std::string> PluginRegistry::known_types(const std::string& category
     const_cast<PluginRegistry*>(this)->scan_manifests();
     std::set<std::string> names;
     for (const auto& [key, entries] : index_)
-        if (category.empty() || key.first == category) names.insert(key.second);
+        if (category.empty() || key.first == category)
+            names.insert(key.second);
     for (const auto& [cat, by_name] : types_)
         if (category.empty() || cat == category)
-            for (const auto& [n, info] : by_name) names.insert(n);
+            for (const auto& [n, info] : by_name)
+                names.insert(n);
     return {names.begin(), names.end()};
 }
 
 void PluginRegistry::load_library(const ManifestEntry& entry) {
     for (const auto& lib : loaded_)
-        if (fs::equivalent(lib.file, entry.library)) return;
+        if (fs::equivalent(lib.file, entry.library))
+            return;
     const std::string file = entry.library.string();
     std::error_code ec;
     if (!fs::exists(entry.library, ec))
-        throw InputError("plugin library " + file + " (named by manifest " + entry.manifest.string() +
-                         ") not found");
+        throw InputError("plugin library " + file + " (named by manifest " +
+                         entry.manifest.string() + ") not found");
     void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
     if (!handle) {
         const char* why = dlerror();
-        throw InputError("cannot load plugin library " + file + ": " + (why ? why : "unknown error"));
+        throw InputError("cannot load plugin library " + file + ": " +
+                         (why ? why : "unknown error"));
     }
     using Entry = const swell_plugin_descriptor* (*)();
     dlerror();
     auto entry_point = reinterpret_cast<Entry>(dlsym(handle, "swell_plugin_entry"));
     if (!entry_point)
-        throw InputError(file + " is not a swell plugin: it has no 'swell_plugin_entry' symbol "
-                                "(define one with SWELL_PLUGIN from <swell/abi.hpp>)");
+        throw InputError(file +
+                         " is not a swell plugin: it has no 'swell_plugin_entry' symbol "
+                         "(define one with SWELL_PLUGIN from <swell/abi.hpp>)");
     const swell_plugin_descriptor* d = entry_point();
-    if (!d) throw InputError(file + " is not a swell plugin: swell_plugin_entry returned null");
+    if (!d)
+        throw InputError(file + " is not a swell plugin: swell_plugin_entry returned null");
     if (d->struct_size < sizeof(swell_plugin_descriptor))
-        throw InputError("plugin " + file + " has a descriptor of " + std::to_string(d->struct_size) +
-                         " bytes; this core needs " + std::to_string(sizeof(swell_plugin_descriptor)) +
+        throw InputError("plugin " + file + " has a descriptor of " +
+                         std::to_string(d->struct_size) + " bytes; this core needs " +
+                         std::to_string(sizeof(swell_plugin_descriptor)) +
                          " (rebuild the plugin against SDK " SWELL_SDK_VERSION_STRING ")");
     if (d->abi_version != SWELL_PLUGIN_ABI_VERSION)
         throw InputError("plugin " + file + " was built for plugin ABI " +
@@ -152,7 +167,8 @@ void PluginRegistry::load_library(const ManifestEntry& entry) {
         throw InputError("plugin " + file + " was built with '" + fingerprint +
                          "' but this core has '" SWELL_ABI_FINGERPRINT
                          "' (rebuild the plugin against the installed SDK)");
-    if (!d->register_all) throw InputError("plugin " + file + " has no register function");
+    if (!d->register_all)
+        throw InputError("plugin " + file + " has no register function");
 
     const std::string lib_name = d->library_name ? d->library_name : "?";
     CollectingRegistrar registrar(file);
@@ -163,7 +179,8 @@ void PluginRegistry::load_library(const ManifestEntry& entry) {
     } catch (const std::exception& e) {
         throw InputError("plugin " + file + " failed while registering its types: " + e.what());
     } catch (...) {
-        throw InputError("plugin " + file + " failed while registering its types (unknown exception)");
+        throw InputError("plugin " + file +
+                         " failed while registering its types (unknown exception)");
     }
 
     // What the library registered must be what its manifest promised, or the
@@ -171,15 +188,20 @@ void PluginRegistry::load_library(const ManifestEntry& entry) {
     std::set<std::pair<std::string, std::string>> promised, registered;
     for (const auto& [key, entries] : index_)
         for (const auto& e : entries)
-            if (e.manifest == entry.manifest) promised.insert(key);
-    for (const auto& t : registrar.collected) registered.insert({t.category, t.name});
+            if (e.manifest == entry.manifest)
+                promised.insert(key);
+    for (const auto& t : registrar.collected)
+        registered.insert({t.category, t.name});
     if (promised != registered) {
         std::vector<std::string> missing, extra;
         for (const auto& k : promised)
-            if (!registered.count(k)) missing.push_back(k.first + " " + k.second);
+            if (!registered.count(k))
+                missing.push_back(k.first + " " + k.second);
         for (const auto& k : registered)
-            if (!promised.count(k)) extra.push_back(k.first + " " + k.second);
-        throw InputError("plugin " + file + " does not match its manifest " + entry.manifest.string() +
+            if (!promised.count(k))
+                extra.push_back(k.first + " " + k.second);
+        throw InputError("plugin " + file + " does not match its manifest " +
+                         entry.manifest.string() +
                          ": promised but not registered: " + join_names(missing) +
                          "; registered but not promised: " + join_names(extra));
     }
@@ -190,7 +212,8 @@ void PluginRegistry::load_library(const ManifestEntry& entry) {
                              (other ? other->file.string() : std::string("?")) + " and by " + file);
         }
     }
-    loaded_.push_back(LoadedLibrary{entry.library, lib_name, d->library_version ? d->library_version : ""});
+    loaded_.push_back(
+        LoadedLibrary{entry.library, lib_name, d->library_version ? d->library_version : ""});
     for (auto& t : registrar.collected) {
         type_library_[{t.category, t.name}] = loaded_.size() - 1;
         std::string category = t.category, name = t.name;
@@ -200,21 +223,26 @@ void PluginRegistry::load_library(const ManifestEntry& entry) {
 
 const TypeInfo& PluginRegistry::type(const std::string& category, const std::string& name) {
     if (auto c = types_.find(category); c != types_.end())
-        if (auto t = c->second.find(name); t != c->second.end()) return t->second;
+        if (auto t = c->second.find(name); t != c->second.end())
+            return t->second;
     scan_manifests();
     auto it = index_.find({category, name});
     if (it == index_.end()) {
         std::vector<std::string> known = known_types(category);
-        std::string message = "unknown " + category + " type '" + name + "'; known: " + join_names(known);
-        if (auto near = closest_match(name, known)) message += "; did you mean '" + *near + "'?";
+        std::string message =
+            "unknown " + category + " type '" + name + "'; known: " + join_names(known);
+        if (auto near = closest_match(name, known))
+            message += "; did you mean '" + *near + "'?";
         std::string searched;
-        for (const auto& p : search_path_) searched += (searched.empty() ? "" : ", ") + p.string();
+        for (const auto& p : search_path_)
+            searched += (searched.empty() ? "" : ", ") + p.string();
         message += " (plugin folders searched: " + (searched.empty() ? "none" : searched) + ")";
         throw InputError(message);
     }
     if (it->second.size() > 1) {
         std::string where;
-        for (const auto& e : it->second) where += (where.empty() ? "" : " and ") + e.library.string();
+        for (const auto& e : it->second)
+            where += (where.empty() ? "" : " and ") + e.library.string();
         throw InputError("duplicate " + category + " type '" + name + "': provided by " + where +
                          "; remove one of them from the plugin search path");
     }
@@ -225,8 +253,10 @@ const TypeInfo& PluginRegistry::type(const std::string& category, const std::str
 void PluginRegistry::load_all() {
     scan_manifests();
     for (const auto& [key, entries] : index_)
-        if (entries.size() > 1) type(key.first, key.second);  // throws the duplicate error
-    for (const auto& entry : manifests_) load_library(entry);
+        if (entries.size() > 1)
+            type(key.first, key.second);  // throws the duplicate error
+    for (const auto& entry : manifests_)
+        load_library(entry);
 }
 
 const LoadedLibrary* PluginRegistry::library_of(const std::string& category,
@@ -245,7 +275,8 @@ std::unique_ptr<PluginObject> PluginRegistry::create_object(const std::string& c
                                (lib ? lib->file.filename().string() : std::string("?")) + ")";
     try {
         std::unique_ptr<PluginObject> object = info.factory(parameters, context);
-        if (!object) throw InputError(origin + ": the factory returned no object");
+        if (!object)
+            throw InputError(origin + ": the factory returned no object");
         return object;
     } catch (const InputError&) {
         throw;

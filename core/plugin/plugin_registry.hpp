@@ -30,7 +30,7 @@ struct LoadedLibrary {
 };
 
 class PluginRegistry {
-public:
+  public:
     explicit PluginRegistry(std::vector<std::filesystem::path> search_path);
     ~PluginRegistry();
     PluginRegistry(const PluginRegistry&) = delete;
@@ -56,13 +56,13 @@ public:
     const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
 
     // Makes an object and checks it implements the category's interface.
-    // Exceptions from the plugin's factory become InputError naming the type,
-    // the library and the scene pointer.
+    // Exceptions from the plugin's factory become InputError naming the type
+    // and the library (the caller adds the place in the scene).
     template <class Interface>
     std::unique_ptr<Interface> create(const std::string& name, const Parameters& parameters,
                                       const PluginContext& context);
 
-private:
+  private:
     struct ManifestEntry {
         std::filesystem::path manifest;
         std::filesystem::path library;
@@ -93,10 +93,9 @@ std::unique_ptr<Interface> PluginRegistry::create(const std::string& name,
     auto* typed = dynamic_cast<Interface*>(object.get());
     if (!typed) {
         const LoadedLibrary* lib = library_of(Interface::category_name, name);
-        throw InputError("plugin type '" + name + "' registered as " +
-                                 Interface::category_name + " by " +
-                                 (lib ? lib->file.string() : std::string("?")) +
-                                 " does not implement that interface");
+        throw InputError("plugin type '" + name + "' registered as " + Interface::category_name +
+                         " by " + (lib ? lib->file.string() : std::string("?")) +
+                         " does not implement that interface");
     }
     object.release();
     return std::unique_ptr<Interface>(typed);

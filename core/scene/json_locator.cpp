@@ -7,9 +7,12 @@ namespace swell {
 std::string escape_pointer_token(const std::string& token) {
     std::string out;
     for (char c : token) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
     }
     return out;
 }
@@ -30,14 +33,14 @@ SourcePosition JsonLocator::position_of(const std::string& text, std::size_t off
 namespace {
 
 class Scanner {
-public:
+  public:
     Scanner(const std::string& text, std::map<std::string, SourcePosition>& values,
             std::map<std::string, SourcePosition>& keys)
         : text_(text), values_(values), keys_(keys) {}
 
     void run() { value(""); }
 
-private:
+  private:
     void advance() {
         if (text_[i_] == '\n') {
             ++line_;
@@ -48,7 +51,8 @@ private:
         ++i_;
     }
     void skip_space() {
-        while (i_ < text_.size() && (text_[i_] == ' ' || text_[i_] == '\t' || text_[i_] == '\n' || text_[i_] == '\r'))
+        while (i_ < text_.size() &&
+               (text_[i_] == ' ' || text_[i_] == '\t' || text_[i_] == '\n' || text_[i_] == '\r'))
             advance();
     }
     SourcePosition here() const { return {line_, column_}; }
@@ -57,7 +61,8 @@ private:
         const std::size_t start = i_;
         advance();  // opening quote
         while (i_ < text_.size() && text_[i_] != '"') {
-            if (text_[i_] == '\\') advance();
+            if (text_[i_] == '\\')
+                advance();
             advance();
         }
         advance();  // closing quote
@@ -68,7 +73,8 @@ private:
     void value(const std::string& pointer) {
         skip_space();
         values_.emplace(pointer, here());
-        if (i_ >= text_.size()) return;
+        if (i_ >= text_.size())
+            return;
         const char c = text_[i_];
         if (c == '{') {
             advance();
@@ -81,7 +87,8 @@ private:
                 advance();  // ':'
                 value(child);
                 skip_space();
-                if (i_ < text_.size() && text_[i_] == ',') advance();
+                if (i_ < text_.size() && text_[i_] == ',')
+                    advance();
                 skip_space();
             }
             advance();
@@ -91,7 +98,8 @@ private:
             for (std::size_t index = 0; i_ < text_.size() && text_[i_] != ']'; ++index) {
                 value(pointer + "/" + std::to_string(index));
                 skip_space();
-                if (i_ < text_.size() && text_[i_] == ',') advance();
+                if (i_ < text_.size() && text_[i_] == ',')
+                    advance();
                 skip_space();
             }
             advance();
@@ -113,19 +121,25 @@ private:
 
 }  // namespace
 
-JsonLocator::JsonLocator(const std::string& text) { Scanner(text, values_, keys_).run(); }
+JsonLocator::JsonLocator(const std::string& text) {
+    Scanner(text, values_, keys_).run();
+}
 
 std::optional<SourcePosition> JsonLocator::value(const std::string& pointer) const {
     std::string p = pointer;
     while (true) {
-        if (auto it = values_.find(p); it != values_.end()) return it->second;
-        if (p.empty()) return std::nullopt;
-        p = p.substr(0, p.rfind('/'));
+        if (auto it = values_.find(p); it != values_.end())
+            return it->second;
+        if (p.empty())
+            return std::nullopt;
+        const std::size_t slash = p.rfind('/');
+        p = slash == std::string::npos ? std::string() : p.substr(0, slash);
     }
 }
 
 std::optional<SourcePosition> JsonLocator::key(const std::string& pointer) const {
-    if (auto it = keys_.find(pointer); it != keys_.end()) return it->second;
+    if (auto it = keys_.find(pointer); it != keys_.end())
+        return it->second;
     return value(pointer);
 }
 

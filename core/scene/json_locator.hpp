@@ -18,7 +18,7 @@ struct SourcePosition {
 };
 
 class JsonLocator {
-public:
+  public:
     JsonLocator() = default;
     // `text` must be valid JSON (parse it with nlohmann first).
     explicit JsonLocator(const std::string& text);
@@ -32,7 +32,7 @@ public:
     // Line and column of a byte offset (for nlohmann's syntax errors).
     static SourcePosition position_of(const std::string& text, std::size_t offset);
 
-private:
+  private:
     std::map<std::string, SourcePosition> values_, keys_;
 };
 

@@ -24,7 +24,8 @@ SetOverride parse_set_override(const std::string& argument) {
         throw InputError("bad --set '" + argument + "': '" + o.pointer + "' is not a JSON pointer");
     }
     o.value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (o.value.is_discarded()) o.value = text;
+    if (o.value.is_discarded())
+        o.value = text;
     return o;
 }
 
@@ -45,14 +46,16 @@ void apply_override(Json& scene, const SetOverride& o) {
         try {
             std::size_t used = 0;
             index = std::stoul(last, &used);
-            if (used != last.size()) throw std::invalid_argument(last);
+            if (used != last.size())
+                throw std::invalid_argument(last);
         } catch (const std::exception&) {
-            throw InputError("bad --set " + o.pointer + ": '" + last + "' is not an index of the array at " +
-                             parent.to_string());
+            throw InputError("bad --set " + o.pointer + ": '" + last +
+                             "' is not an index of the array at " + parent.to_string());
         }
         if (index >= container.size())
             throw InputError("bad --set " + o.pointer + ": index " + last + " is past the end of " +
-                             parent.to_string() + " (" + std::to_string(container.size()) + " items)");
+                             parent.to_string() + " (" + std::to_string(container.size()) +
+                             " items)");
         container[index] = o.value;
     } else {
         throw InputError("bad --set " + o.pointer + ": " + parent.to_string() + " is " +
@@ -60,7 +63,8 @@ void apply_override(Json& scene, const SetOverride& o) {
     }
 }
 
-void check_box(const SceneSource& source, const Json& box, const std::string& pointer, int dimension) {
+void check_box(const SceneSource& source, const Json& box, const std::string& pointer,
+               int dimension) {
     for (int d = 0; d < dimension; ++d) {
         if (box["max"][d].get<double>() <= box["min"][d].get<double>())
             source.fail(pointer + "/max/" + std::to_string(d),
@@ -74,17 +78,21 @@ void check_consistency(const SceneSource& source, const Json& scene, int dimensi
     check_box(source, scene["domain"], "/domain", dimension);
     if (scene.contains("fluid"))
         for (std::size_t i = 0; i < scene["fluid"]["blocks"].size(); ++i)
-            check_box(source, scene["fluid"]["blocks"][i], "/fluid/blocks/" + std::to_string(i), dimension);
+            check_box(source, scene["fluid"]["blocks"][i], "/fluid/blocks/" + std::to_string(i),
+                      dimension);
     for (std::size_t i = 0; i < scene["walls"].size(); ++i) {
         check_box(source, scene["walls"][i], "/walls/" + std::to_string(i), dimension);
         if (!scene.contains("fluid"))
-            source.fail("/walls/" + std::to_string(i),
-                        "walls take their point spacing from /fluid/spacing, but the scene has no /fluid");
+            source.fail(
+                "/walls/" + std::to_string(i),
+                "walls take their point spacing from /fluid/spacing, but the scene has no /fluid");
     }
-    const double step = scene["time"]["step"].get<double>(), end = scene["time"]["end"].get<double>();
+    const double step = scene["time"]["step"].get<double>(),
+                 end = scene["time"]["end"].get<double>();
     if (step > end)
         source.fail("/time/step", "expected a time step no longer than /time/end (" +
-                                      scene["time"]["end"].dump() + "), found " + scene["time"]["step"].dump());
+                                      scene["time"]["end"].dump() + "), found " +
+                                      scene["time"]["step"].dump());
 }
 
 }  // namespace
@@ -102,14 +110,16 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
     } catch (const Json::parse_error& e) {
         SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
         std::string what = e.what();
-        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5: syntax
-        // error while parsing object - ..."; keep the part after "syntax error".
-        if (auto at = what.find("syntax error"); at != std::string::npos) what = what.substr(at);
+        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
+        // syntax error while parsing object - ..."; keep the part after "syntax error".
+        if (auto at = what.find("syntax error"); at != std::string::npos)
+            what = what.substr(at);
         throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
                          ": not valid JSON: " + what);
     }
     scene.source.locator = JsonLocator(text);
-    if (!raw.is_object()) scene.source.fail("", "expected the scene to be an object, found " + describe_found(raw));
+    if (!raw.is_object())
+        scene.source.fail("", "expected the scene to be an object, found " + describe_found(raw));
 
     for (const auto& o : overrides) {
         apply_override(raw, o);
@@ -123,18 +133,22 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
     const auto& members = scene_members();
     auto member = [&](const std::string& name) -> const ParameterSpec& {
         for (const auto& m : members)
-            if (m.name == name) return m;
+            if (m.name == name)
+                return m;
         throw std::logic_error("no scene member " + name);
     };
-    if (!raw.contains("dimension")) scene.source.fail("", "missing required key 'dimension' (expected 2 or 3)");
-    scene.dimension = static_cast<int>(early.value(raw["dimension"], member("dimension"), "/dimension").get<long long>());
+    if (!raw.contains("dimension"))
+        scene.source.fail("", "missing required key 'dimension' (expected 2 or 3)");
+    scene.dimension = static_cast<int>(
+        early.value(raw["dimension"], member("dimension"), "/dimension").get<long long>());
 
     std::vector<fs::path> search_path;
     if (raw.contains("plugin_paths")) {
         Json paths = early.value(raw["plugin_paths"], member("plugin_paths"), "/plugin_paths");
         for (std::size_t i = 0; i < paths.size(); ++i) {
             fs::path p = paths[i].get<std::string>();
-            if (p.is_relative()) p = scene.directory / p;
+            if (p.is_relative())
+                p = scene.directory / p;
             std::error_code ec;
             if (!fs::is_directory(p, ec))
                 scene.source.fail("/plugin_paths/" + std::to_string(i),
@@ -142,19 +156,22 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
             search_path.push_back(p);
         }
     }
-    for (auto& p : PluginRegistry::default_search_path()) search_path.push_back(p);
+    for (auto& p : PluginRegistry::default_search_path())
+        search_path.push_back(p);
     scene.registry = std::make_unique<PluginRegistry>(search_path);
 
     SceneValidator validator(scene.source, *scene.registry, scene.dimension);
     scene.resolved = validator.object(raw, members, "");
-    if (!scene.resolved.contains("name")) scene.resolved["name"] = fs::path(file).stem().string();
+    if (!scene.resolved.contains("name"))
+        scene.resolved["name"] = fs::path(file).stem().string();
     check_consistency(scene.source, scene.resolved, scene.dimension);
     return scene;
 }
 
 LoadedScene load_scene(const std::string& file, const std::vector<SetOverride>& overrides) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError("cannot read scene " + file + ": no such file or not readable");
+    if (!in)
+        throw InputError("cannot read scene " + file + ": no such file or not readable");
     std::stringstream text;
     text << in.rdbuf();
     return load_scene_text(file, text.str(), overrides);

@@ -10,8 +10,10 @@ namespace {
 
 std::string default_text(const ParameterSpec& p) {
     switch (p.presence) {
-        case Presence::Required: return "required";
-        case Presence::Optional: return "optional";
+        case Presence::Required:
+            return "required";
+        case Presence::Optional:
+            return "optional";
         case Presence::Defaulted:
             if (p.kind == ValueKind::Vector && p.default_json.is_number())
                 return "all " + p.default_json.dump();
@@ -27,10 +29,12 @@ Json object_schema(const std::vector<ParameterSpec>& members, const PluginRegist
     Json properties = Json::object(), required = Json::array();
     for (const auto& m : members) {
         properties[m.name] = schema_of(m, registry);
-        if (m.presence == Presence::Required) required.push_back(m.name);
+        if (m.presence == Presence::Required)
+            required.push_back(m.name);
     }
     s["properties"] = properties;
-    if (!required.empty()) s["required"] = required;
+    if (!required.empty())
+        s["required"] = required;
     return s;
 }
 
@@ -46,22 +50,37 @@ Json plugin_schema(const std::string& category, const PluginRegistry& registry) 
             one_of.push_back(s);
         }
     }
-    if (one_of.empty()) return {{"type", "object"}, {"required", {"type"}}};
+    if (one_of.empty())
+        return {{"type", "object"}, {"required", {"type"}}};
     return {{"oneOf", one_of}};
 }
 
 Json schema_of(const ParameterSpec& p, const PluginRegistry& registry) {
     Json s;
     auto bounds = [&](Json& t) {
-        if (p.minimum) t[p.minimum_exclusive ? "exclusiveMinimum" : "minimum"] = *p.minimum;
-        if (p.maximum) t[p.maximum_exclusive ? "exclusiveMaximum" : "maximum"] = *p.maximum;
+        if (p.minimum)
+            t[p.minimum_exclusive ? "exclusiveMinimum" : "minimum"] = *p.minimum;
+        if (p.maximum)
+            t[p.maximum_exclusive ? "exclusiveMaximum" : "maximum"] = *p.maximum;
     };
     switch (p.kind) {
-        case ValueKind::Number: s = {{"type", "number"}}; bounds(s); break;
-        case ValueKind::Integer: s = {{"type", "integer"}}; bounds(s); break;
-        case ValueKind::Boolean: s = {{"type", "boolean"}}; break;
-        case ValueKind::String: s = {{"type", "string"}}; break;
-        case ValueKind::Choice: s = {{"enum", p.choices}}; break;
+        case ValueKind::Number:
+            s = {{"type", "number"}};
+            bounds(s);
+            break;
+        case ValueKind::Integer:
+            s = {{"type", "integer"}};
+            bounds(s);
+            break;
+        case ValueKind::Boolean:
+            s = {{"type", "boolean"}};
+            break;
+        case ValueKind::String:
+            s = {{"type", "string"}};
+            break;
+        case ValueKind::Choice:
+            s = {{"enum", p.choices}};
+            break;
         case ValueKind::Vector:
         case ValueKind::NumberList: {
             Json item = {{"type", "number"}};
@@ -73,30 +92,48 @@ Json schema_of(const ParameterSpec& p, const PluginRegistry& registry) {
             }
             break;
         }
-        case ValueKind::StringList: s = {{"type", "array"}, {"items", {{"type", "string"}}}}; break;
-        case ValueKind::Object: s = object_schema(p.members, registry); break;
-        case ValueKind::ObjectList: s = {{"type", "array"}, {"items", object_schema(p.members, registry)}}; break;
-        case ValueKind::Plugin: s = plugin_schema(p.category, registry); break;
-        case ValueKind::PluginList: s = {{"type", "array"}, {"items", plugin_schema(p.category, registry)}}; break;
+        case ValueKind::StringList:
+            s = {{"type", "array"}, {"items", {{"type", "string"}}}};
+            break;
+        case ValueKind::Object:
+            s = object_schema(p.members, registry);
+            break;
+        case ValueKind::ObjectList:
+            s = {{"type", "array"}, {"items", object_schema(p.members, registry)}};
+            break;
+        case ValueKind::Plugin:
+            s = plugin_schema(p.category, registry);
+            break;
+        case ValueKind::PluginList:
+            s = {{"type", "array"}, {"items", plugin_schema(p.category, registry)}};
+            break;
     }
     std::string description = p.text;
-    if (!p.unit.empty()) description += " [" + p.unit + "]";
-    if (!description.empty()) s["description"] = description;
-    if (p.presence == Presence::Defaulted && !(p.kind == ValueKind::Vector && p.default_json.is_number()))
+    if (!p.unit.empty())
+        description += " [" + p.unit + "]";
+    if (!description.empty())
+        s["description"] = description;
+    if (p.presence == Presence::Defaulted &&
+        !(p.kind == ValueKind::Vector && p.default_json.is_number()))
         s["default"] = p.default_json;
     return s;
 }
 
-void markdown_rows(std::ostringstream& out, const std::vector<ParameterSpec>& members, const std::string& prefix) {
+void markdown_rows(std::ostringstream& out, const std::vector<ParameterSpec>& members,
+                   const std::string& prefix) {
     for (const auto& m : members) {
         const std::string path = prefix + "/" + m.name;
         std::string kind = to_string(m.kind);
-        if (m.kind == ValueKind::Plugin || m.kind == ValueKind::PluginList) kind += " (" + m.category + ")";
-        if (m.kind == ValueKind::Choice) kind = m.expectation();
-        out << "| `" << path << "` | " << kind << " | " << m.unit << " | " << default_text(m) << " | "
-            << m.range_text() << " | " << m.text << " |\n";
-        if (m.kind == ValueKind::Object) markdown_rows(out, m.members, path);
-        if (m.kind == ValueKind::ObjectList) markdown_rows(out, m.members, path + "/N");
+        if (m.kind == ValueKind::Plugin || m.kind == ValueKind::PluginList)
+            kind += " (" + m.category + ")";
+        if (m.kind == ValueKind::Choice)
+            kind = m.expectation();
+        out << "| `" << path << "` | " << kind << " | " << m.unit << " | " << default_text(m)
+            << " | " << m.range_text() << " | " << m.text << " |\n";
+        if (m.kind == ValueKind::Object)
+            markdown_rows(out, m.members, path);
+        if (m.kind == ValueKind::ObjectList)
+            markdown_rows(out, m.members, path + "/N");
     }
 }
 
@@ -140,13 +177,18 @@ std::string scene_reference_markdown(const PluginRegistry& registry) {
 
 std::string describe_type(const TypeInfo& type, const std::string& library) {
     std::ostringstream out;
-    out << type.category << " '" << type.name << "' (" << library << ")\n  " << type.summary << "\n";
-    if (type.parameters.empty()) out << "  no parameters\n";
+    out << type.category << " '" << type.name << "' (" << library << ")\n  " << type.summary
+        << "\n";
+    if (type.parameters.empty())
+        out << "  no parameters\n";
     for (const auto& p : type.parameters) {
         out << "  " << p.name << ": " << p.expectation();
-        if (!p.unit.empty()) out << " [" << p.unit << "]";
-        out << ", " << (p.presence == Presence::Defaulted ? "default " : "") << default_text(p) << "\n";
-        if (!p.text.empty()) out << "      " << p.text << "\n";
+        if (!p.unit.empty())
+            out << " [" << p.unit << "]";
+        out << ", " << (p.presence == Presence::Defaulted ? "default " : "") << default_text(p)
+            << "\n";
+        if (!p.text.empty())
+            out << "      " << p.text << "\n";
     }
     return out.str();
 }

@@ -11,7 +11,8 @@ void SceneSource::fail(const std::string& pointer, const std::string& message, b
     const std::string shown = pointer.empty() ? std::string("/") : pointer;
     for (const auto& set : set_pointers) {
         if (pointer == set || pointer.rfind(set + "/", 0) == 0) {
-            text.append("--set ").append(set).append(": ").append(shown).append(": ").append(message);
+            text.append("--set ").append(set).append(": ").append(shown).append(": ").append(
+                message);
             text.append(" (scene ").append(file).append(")");
             throw SceneError(text);
         }
@@ -19,21 +20,31 @@ void SceneSource::fail(const std::string& pointer, const std::string& message, b
     auto position = at_key ? locator.key(pointer) : locator.value(pointer);
     text = file;
     if (position)
-        text.append(":").append(std::to_string(position->line)).append(":").append(std::to_string(position->column));
+        text.append(":")
+            .append(std::to_string(position->line))
+            .append(":")
+            .append(std::to_string(position->column));
     text.append(": ").append(shown).append(": ").append(message);
     throw SceneError(text);
 }
 
 std::string describe_found(const nlohmann::json& value) {
     std::string text = value.dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    if (text.size() > 40)
+        text = text.substr(0, 37) + "...";
     switch (value.type()) {
-        case nlohmann::json::value_t::object: return "an object " + text;
-        case nlohmann::json::value_t::array: return "an array " + text;
-        case nlohmann::json::value_t::string: return "the string " + text;
-        case nlohmann::json::value_t::boolean: return "the boolean " + text;
-        case nlohmann::json::value_t::null: return "null";
-        default: return text;
+        case nlohmann::json::value_t::object:
+            return "an object " + text;
+        case nlohmann::json::value_t::array:
+            return "an array " + text;
+        case nlohmann::json::value_t::string:
+            return "the string " + text;
+        case nlohmann::json::value_t::boolean:
+            return "the boolean " + text;
+        case nlohmann::json::value_t::null:
+            return "null";
+        default:
+            return text;
     }
 }
 

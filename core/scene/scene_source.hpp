@@ -13,7 +13,7 @@ namespace swell {
 
 // An error in a scene: one line, "FILE:LINE:COL: /pointer: what was expected, what was found".
 class SceneError : public InputError {
-public:
+  public:
     using InputError::InputError;
 };
 

@@ -13,63 +13,99 @@ std::vector<ParameterSpec> box_members(const char* what) {
 
 std::vector<ParameterSpec> make_scene_members() {
     auto fluid_block = box_members("block; points sit at spacing/2 + k*spacing from min");
-    fluid_block.push_back(vector("velocity").default_value(0.0).unit_of("m/s").describe("initial velocity"));
+    fluid_block.push_back(
+        vector("velocity").default_value(0.0).unit_of("m/s").describe("initial velocity"));
 
     auto wall_box = box_members("wall block, filled with fixed points at the fluid spacing");
-    wall_box.push_back(vector("velocity").default_value(0.0).unit_of("m/s").describe(
-        "prescribed velocity the wall points carry in the SPH sums; they do not move"));
+    wall_box.push_back(
+        vector("velocity")
+            .default_value(0.0)
+            .unit_of("m/s")
+            .describe(
+                "prescribed velocity the wall points carry in the SPH sums; they do not move"));
 
     return {
-        integer("format").default_value(scene_format_version).at_least(1).at_most(scene_format_version)
+        integer("format")
+            .default_value(scene_format_version)
+            .at_least(1)
+            .at_most(scene_format_version)
             .describe("version of the scene language"),
         string("name").optional().describe("name of the scene; defaults to the file's stem"),
         string("description").default_value("").describe("what the scene shows"),
-        integer("dimension").at_least(2).at_most(3).describe("2 or 3; vectors have this many components"),
-        string_list("plugin_paths").default_value(Json::array()).describe(
-            "folders searched for plugins before SWELL_PLUGIN_PATH and the installed ones; "
-            "relative to the scene file"),
+        integer("dimension")
+            .at_least(2)
+            .at_most(3)
+            .describe("2 or 3; vectors have this many components"),
+        string_list("plugin_paths")
+            .default_value(Json::array())
+            .describe(
+                "folders searched for plugins before SWELL_PLUGIN_PATH and the installed ones; "
+                "relative to the scene file"),
         object("domain", box_members("simulation box"))
             .describe("the box points live in; points that leave a closed domain stop the run"),
         vector("gravity").default_value(0.0).unit_of("m/s^2").describe("body force per unit mass"),
-        object("fluid",
-               {
-                   number("rest_density").default_value(1000.0).greater_than(0).unit_of("kg/m^3")
-                       .describe("reference density rho0; every point's mass is rho0 * spacing^dimension"),
-                   number("spacing").greater_than(0).unit_of("m").describe("lattice spacing of the points"),
-                   number("smoothing_ratio").default_value(1.0).greater_than(0)
-                       .describe("smoothing length h over spacing (the paper uses 1)"),
-                   plugin("kernel", "kernel").default_value(Json{{"type", "cubic_spline"}})
-                       .describe("smoothing kernel"),
-                   plugin("eos", "eos").describe("equation of state"),
-                   object_list("blocks", fluid_block).default_value(Json::array())
-                       .describe("boxes filled with fluid points"),
-               })
+        object(
+            "fluid",
+            {
+                number("rest_density")
+                    .default_value(1000.0)
+                    .greater_than(0)
+                    .unit_of("kg/m^3")
+                    .describe(
+                        "reference density rho0; every point's mass is rho0 * spacing^dimension"),
+                number("spacing").greater_than(0).unit_of("m").describe(
+                    "lattice spacing of the points"),
+                number("smoothing_ratio")
+                    .default_value(1.0)
+                    .greater_than(0)
+                    .describe("smoothing length h over spacing (the paper uses 1)"),
+                plugin("kernel", "kernel")
+                    .default_value(Json{{"type", "cubic_spline"}})
+                    .describe("smoothing kernel"),
+                plugin("eos", "eos").describe("equation of state"),
+                object_list("blocks", fluid_block)
+                    .default_value(Json::array())
+                    .describe("boxes filled with fluid points"),
+            })
             .optional()
             .describe("the fluid; a scene without it has no fluid phases"),
-        object_list("walls", wall_box).default_value(Json::array()).describe("fixed boundary points"),
-        plugin_list("boundaries", "boundary").default_value(Json::array())
+        object_list("walls", wall_box)
+            .default_value(Json::array())
+            .describe("fixed boundary points"),
+        plugin_list("boundaries", "boundary")
+            .default_value(Json::array())
             .describe("boundary conditions (periodic axes, inflow, outflow, ...)"),
         object("time",
                {
                    number("step").greater_than(0).unit_of("s").describe("time step tau"),
-                   number("end").greater_than(0).unit_of("s").describe("simulated time at which the run stops"),
+                   number("end").greater_than(0).unit_of("s").describe(
+                       "simulated time at which the run stops"),
                })
             .describe("time stepping"),
         object("output",
                {
                    number("every").default_value(0.0).at_least(0).unit_of("s").describe(
                        "simulated time between frames; 0 writes only the first and last"),
-                   boolean("vtk").default_value(true).describe("write .vtu frames and a .pvd collection"),
-                   number("progress_seconds").default_value(2.0).greater_than(0).unit_of("s")
+                   boolean("vtk").default_value(true).describe(
+                       "write .vtu frames and a .pvd collection"),
+                   number("progress_seconds")
+                       .default_value(2.0)
+                       .greater_than(0)
+                       .unit_of("s")
                        .describe("wall time between progress lines when not on a terminal"),
                })
             .default_value(Json::object())
             .describe("what the run writes into its folder"),
         object("checks",
                {
-                   number("min_density_ratio").default_value(0.5).greater_than(0).at_most(1)
+                   number("min_density_ratio")
+                       .default_value(0.5)
+                       .greater_than(0)
+                       .at_most(1)
                        .describe("stop the run when a fluid point's rho/rho0 falls below this"),
-                   number("max_density_ratio").default_value(1.5).at_least(1)
+                   number("max_density_ratio")
+                       .default_value(1.5)
+                       .at_least(1)
                        .describe("stop the run when a fluid point's rho/rho0 exceeds this"),
                })
             .default_value(Json::object())

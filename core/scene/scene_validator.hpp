@@ -10,7 +10,7 @@
 namespace swell {
 
 class SceneValidator {
-public:
+  public:
     SceneValidator(const SceneSource& source, PluginRegistry& registry, int dimension)
         : source_(source), registry_(registry), dimension_(dimension) {}
 
@@ -20,10 +20,11 @@ public:
                 const std::string& pointer, const std::string& what = "");
     Json value(const Json& value, const ParameterSpec& spec, const std::string& pointer);
 
-private:
+  private:
     Json plugin(const Json& value, const ParameterSpec& spec, const std::string& pointer);
     void check_range(const Json& found, const ParameterSpec& spec, const std::string& pointer);
-    [[noreturn]] void expected(const ParameterSpec& spec, const Json& found, const std::string& pointer);
+    [[noreturn]] void expected(const ParameterSpec& spec, const Json& found,
+                               const std::string& pointer);
 
     const SceneSource& source_;
     PluginRegistry& registry_;

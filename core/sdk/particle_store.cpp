@@ -7,10 +7,14 @@ namespace swell {
 
 const char* to_string(Kind kind) {
     switch (kind) {
-        case Kind::Fluid: return "fluid";
-        case Kind::Wall: return "wall";
-        case Kind::Rigid: return "rigid";
-        case Kind::Ghost: return "ghost";
+        case Kind::Fluid:
+            return "fluid";
+        case Kind::Wall:
+            return "wall";
+        case Kind::Rigid:
+            return "rigid";
+        case Kind::Ghost:
+            return "ghost";
     }
     return "unknown";
 }
@@ -26,9 +30,21 @@ std::string ParticleStore::column_name(const std::string& field, int axis) const
     return field + "." + std::to_string(axis);
 }
 
+namespace {
+// Column names are "field" or "field.axis"; a '.' in a field's name would make
+// the shape of a restored store ambiguous.
+void check_field_name(const std::string& name) {
+    if (name.empty() || name.find('.') != std::string::npos)
+        throw std::invalid_argument("particle field name '" + name +
+                                    "' must be non-empty and contain no '.'");
+}
+}  // namespace
+
 void ParticleStore::declare_scalar(const std::string& name, double initial) {
+    check_field_name(name);
     if (auto it = fields_.find(name); it != fields_.end()) {
-        if (it->second) throw std::logic_error("field '" + name + "' exists as a vector");
+        if (it->second)
+            throw std::logic_error("field '" + name + "' exists as a vector");
         return;
     }
     fields_[name] = false;
@@ -36,8 +52,10 @@ void ParticleStore::declare_scalar(const std::string& name, double initial) {
 }
 
 void ParticleStore::declare_vector(const std::string& name, double initial) {
+    check_field_name(name);
     if (auto it = fields_.find(name); it != fields_.end()) {
-        if (!it->second) throw std::logic_error("field '" + name + "' exists as a scalar");
+        if (!it->second)
+            throw std::logic_error("field '" + name + "' exists as a scalar");
         return;
     }
     fields_[name] = true;
@@ -45,7 +63,9 @@ void ParticleStore::declare_vector(const std::string& name, double initial) {
         columns_[column_name(name, d)] = Column{std::vector<double>(size(), initial), initial};
 }
 
-bool ParticleStore::has(const std::string& name) const { return fields_.count(name) != 0; }
+bool ParticleStore::has(const std::string& name) const {
+    return fields_.count(name) != 0;
+}
 
 bool ParticleStore::is_vector(const std::string& name) const {
     auto it = fields_.find(name);
@@ -54,62 +74,75 @@ bool ParticleStore::is_vector(const std::string& name) const {
 
 std::vector<std::string> ParticleStore::field_names() const {
     std::vector<std::string> names;
-    for (const auto& [name, is_vec] : fields_) names.push_back(name);
+    for (const auto& [name, is_vec] : fields_)
+        names.push_back(name);
     return names;
 }
 
 void ParticleStore::unknown_field(const std::string& name) const {
     std::string known;
-    for (const auto& [field, is_vec] : fields_) known += (known.empty() ? "" : ", ") + field;
+    for (const auto& [field, is_vec] : fields_)
+        known += (known.empty() ? "" : ", ") + field;
     throw std::out_of_range("particle field '" + name + "' is not declared; declared: " + known);
 }
 
 ParticleStore::Column& ParticleStore::column(const std::string& name) {
     auto it = columns_.find(name);
-    if (it == columns_.end()) unknown_field(name);
+    if (it == columns_.end())
+        unknown_field(name);
     return it->second;
 }
 
 const ParticleStore::Column& ParticleStore::column(const std::string& name) const {
     auto it = columns_.find(name);
-    if (it == columns_.end()) unknown_field(name);
+    if (it == columns_.end())
+        unknown_field(name);
     return it->second;
 }
 
 double* ParticleStore::scalar(const std::string& name) {
-    if (is_vector(name)) unknown_field(name + " (a vector field)");
+    if (is_vector(name))
+        unknown_field(name + " (a vector field)");
     return column(name).values.data();
 }
 
 const double* ParticleStore::scalar(const std::string& name) const {
-    if (is_vector(name)) unknown_field(name + " (a vector field)");
+    if (is_vector(name))
+        unknown_field(name + " (a vector field)");
     return column(name).values.data();
 }
 
 VectorColumns ParticleStore::vector(const std::string& name) {
-    if (!is_vector(name)) unknown_field(name);
+    if (!is_vector(name))
+        unknown_field(name);
     VectorColumns v;
-    for (int d = 0; d < dimension_; ++d) v.c[d] = column(column_name(name, d)).values.data();
+    for (int d = 0; d < dimension_; ++d)
+        v.c[d] = column(column_name(name, d)).values.data();
     return v;
 }
 
 ConstVectorColumns ParticleStore::vector(const std::string& name) const {
-    if (!is_vector(name)) unknown_field(name);
+    if (!is_vector(name))
+        unknown_field(name);
     ConstVectorColumns v;
-    for (int d = 0; d < dimension_; ++d) v.c[d] = column(column_name(name, d)).values.data();
+    for (int d = 0; d < dimension_; ++d)
+        v.c[d] = column(column_name(name, d)).values.data();
     return v;
 }
 
 Eigen::Vector3d ParticleStore::vector_at(const std::string& name, std::size_t i) const {
     ConstVectorColumns v = vector(name);
     Eigen::Vector3d out = Eigen::Vector3d::Zero();
-    for (int d = 0; d < dimension_; ++d) out[d] = v.c[d][i];
+    for (int d = 0; d < dimension_; ++d)
+        out[d] = v.c[d][i];
     return out;
 }
 
-void ParticleStore::set_vector_at(const std::string& name, std::size_t i, const Eigen::Vector3d& value) {
+void ParticleStore::set_vector_at(const std::string& name, std::size_t i,
+                                  const Eigen::Vector3d& value) {
     VectorColumns v = vector(name);
-    for (int d = 0; d < dimension_; ++d) v.c[d][i] = value[d];
+    for (int d = 0; d < dimension_; ++d)
+        v.c[d][i] = value[d];
 }
 
 std::size_t ParticleStore::add_points(std::size_t n, Kind kind) {
@@ -118,7 +151,8 @@ std::size_t ParticleStore::add_points(std::size_t n, Kind kind) {
     id_.resize(first + n);
     std::iota(id_.begin() + static_cast<std::ptrdiff_t>(first), id_.end(), next_id_);
     next_id_ += n;
-    for (auto& [name, col] : columns_) col.values.resize(first + n, col.initial);
+    for (auto& [name, col] : columns_)
+        col.values.resize(first + n, col.initial);
     return first;
 }
 
@@ -130,34 +164,41 @@ std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& rem
         drop[i] = remove(i) ? 1 : 0;
         kept += drop[i] ? 0 : 1;
     }
-    if (kept == n) return 0;
+    if (kept == n)
+        return 0;
     auto compact = [&](auto& values) {
         std::size_t out = 0;
         for (std::size_t i = 0; i < n; ++i)
-            if (!drop[i]) values[out++] = values[i];
+            if (!drop[i])
+                values[out++] = values[i];
         values.resize(kept);
     };
     compact(kind_);
     compact(id_);
-    for (auto& [name, col] : columns_) compact(col.values);
+    for (auto& [name, col] : columns_)
+        compact(col.values);
     return n - kept;
 }
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     const std::size_t n = size();
-    if (order.size() != n) throw std::invalid_argument("permute: order has the wrong length");
+    if (order.size() != n)
+        throw std::invalid_argument("permute: order has the wrong length");
     auto apply = [&](auto& values) {
         auto copy = values;
-        for (std::size_t k = 0; k < n; ++k) values[k] = copy[order[k]];
+        for (std::size_t k = 0; k < n; ++k)
+            values[k] = copy[order[k]];
     };
     apply(kind_);
     apply(id_);
-    for (auto& [name, col] : columns_) apply(col.values);
+    for (auto& [name, col] : columns_)
+        apply(col.values);
 }
 
 std::size_t ParticleStore::count(Kind kind) const {
     std::size_t c = 0;
-    for (Kind k : kind_) c += (k == kind) ? 1 : 0;
+    for (Kind k : kind_)
+        c += (k == kind) ? 1 : 0;
     return c;
 }
 
@@ -170,8 +211,10 @@ void ParticleStore::restore(std::vector<Kind> kinds, std::vector<std::uint64_t> 
     fields_.clear();
     for (const auto& [name, col] : columns_) {
         auto dot = name.rfind('.');
-        if (dot != std::string::npos) fields_[name.substr(0, dot)] = true;
-        else fields_[name] = false;
+        if (dot != std::string::npos)
+            fields_[name.substr(0, dot)] = true;
+        else
+            fields_[name] = false;
     }
 }
 

@@ -9,7 +9,7 @@
 namespace swell::plugins {
 
 class PeriodicBoundary final : public BoundaryCondition {
-public:
+  public:
     static constexpr const char* type_name = "periodic";
     static constexpr const char* summary =
         "makes the chosen axes of the domain periodic; positions wrap, neighbours are found across";
@@ -19,7 +19,7 @@ public:
     void setup(ParticleStore& particles, Domain& domain) override;
     void after_integration(StepContext& context) override;
 
-private:
+  private:
     std::array<bool, 3> axes_{false, false, false};
 };
 

@@ -1,3 +1,5 @@
 #include "periodic_boundary.hpp"
 
-SWELL_PLUGIN("boundaries", "1.0") { registrar.add<swell::plugins::PeriodicBoundary>(); }
+SWELL_PLUGIN("boundaries", "1.0") {
+    registrar.add<swell::plugins::PeriodicBoundary>();
+}

@@ -7,7 +7,7 @@ namespace swell::plugins {
 
 // p = c^2 (rho - rho0): the Tait equation linearised about rho0.
 class LinearEquationOfState final : public EquationOfState {
-public:
+  public:
     static constexpr const char* type_name = "linear";
     static constexpr const char* summary = "linear equation p = c^2 (rho - rho0)";
     static std::vector<ParameterSpec> parameters();
@@ -16,7 +16,7 @@ public:
     void pressure(const double* density, double* pressure, std::size_t n) const override;
     double sound_speed() const override { return c_; }
 
-private:
+  private:
     double c_, rho0_;
 };
 

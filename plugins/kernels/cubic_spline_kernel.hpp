@@ -6,7 +6,7 @@
 namespace swell::plugins {
 
 class CubicSplineKernel final : public Kernel {
-public:
+  public:
     static constexpr const char* type_name = "cubic_spline";
     static constexpr const char* summary =
         "cubic spline (M4) kernel of the paper, eq. (7); support 2h";
@@ -17,7 +17,7 @@ public:
     double value(double q) const override;
     double derivative(double q) const override;
 
-private:
+  private:
     double alpha_;  // a_n / 6
 };
 

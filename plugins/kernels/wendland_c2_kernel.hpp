@@ -6,7 +6,7 @@
 namespace swell::plugins {
 
 class WendlandC2Kernel final : public Kernel {
-public:
+  public:
     static constexpr const char* type_name = "wendland_c2";
     static constexpr const char* summary = "Wendland C2 kernel; support 2h, no pairing instability";
     static std::vector<ParameterSpec> parameters();
@@ -16,7 +16,7 @@ public:
     double value(double q) const override;
     double derivative(double q) const override;
 
-private:
+  private:
     int dimension_;
     double alpha_;
 };

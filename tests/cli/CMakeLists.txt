@@ -84,3 +84,18 @@ set_tests_properties(docs.scene_language_is_current PROPERTIES ENVIRONMENT "SWEL
 add_test(NAME cli.schema_is_json_schema COMMAND $<TARGET_FILE:swell> schema)
 set_tests_properties(cli.schema_is_json_schema PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
   PASS_REGULAR_EXPRESSION "\"\\$schema\": \"https://json-schema.org/draft/2020-12/schema\".*\"const\": \"tait\"")
+
+# A scene pays only for what it names: an empty scene loads no plugin, declares
+# no field but position and runs no fluid phase; the hydrostatic tank loads the
+# kernel and eos libraries but not the boundary library.
+add_test(NAME cli.empty_scene_loads_nothing
+  COMMAND $<TARGET_FILE:swell> run empty_domain.json --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/empty
+  WORKING_DIRECTORY "${scenes}")
+set_tests_properties(cli.empty_scene_loads_nothing PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "3D, 0 points: .*; fields: position\n.*phases per step: boundaries \\(before forces\\) -> boundaries \\(after integration\\)\n"
+  FAIL_REGULAR_EXPRESSION "plugin library")
+add_test(NAME cli.tank_loads_only_named_plugins
+  COMMAND $<TARGET_FILE:swell> run ${valid} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/tank)
+set_tests_properties(cli.tank_loads_only_named_plugins PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "plugin library kernels 1.0.*plugin library eos 1.0"
+  FAIL_REGULAR_EXPRESSION "boundaries.so")

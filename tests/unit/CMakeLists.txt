@@ -1,5 +1,13 @@
 add_executable(unit_tests
-  particle_store_test.cpp)
+  particle_store_test.cpp
+  json_locator_test.cpp
+  closest_match_test.cpp
+  kernel_test.cpp
+  cell_list_test.cpp
+  lattice_test.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(unit_tests PRIVATE swell_core GTest::gtest_main)
+# kernel_test.cpp loads the real kernel and eos plugins from the build's plugin folder.
+target_compile_definitions(unit_tests PRIVATE SWELL_TEST_PLUGIN_DIR="${SWELL_PLUGIN_OUTPUT_DIRECTORY}")
+add_dependencies(unit_tests kernels eos)
 gtest_discover_tests(unit_tests)

@@ -47,7 +47,7 @@ struct swell_plugin_descriptor {
 // cross the library boundary safely: the SDK version (major.minor), the C++
 // standard library and its ABI, the scalar type, and the versions of the
 // header-only libraries whose types appear in the interfaces.
-#define SWELL_ABI_FINGERPRINT                                                          \
+#define SWELL_ABI_FINGERPRINT \
     "sdk=" SWELL_STRINGIFY(SWELL_SDK_VERSION_MAJOR) "." SWELL_STRINGIFY(               \
         SWELL_SDK_VERSION_MINOR) ";stdlib=" SWELL_STDLIB_ID                            \
                                  ";scalar=double"                                      \
@@ -63,12 +63,15 @@ struct swell_plugin_descriptor {
 //   SWELL_PLUGIN("my_kernels", "1.0") {
 //       registrar.add<MyKernel>();
 //   }
-#define SWELL_PLUGIN(LIBRARY_NAME, LIBRARY_VERSION)                                          \
-    static void swell_register_all_(::swell::Registrar& registrar);                          \
-    extern "C" SWELL_PLUGIN_EXPORT const swell_plugin_descriptor* swell_plugin_entry() {     \
-        static const swell_plugin_descriptor descriptor{                                     \
-            sizeof(swell_plugin_descriptor), SWELL_PLUGIN_ABI_VERSION, SWELL_ABI_FINGERPRINT, \
-            LIBRARY_NAME, LIBRARY_VERSION, &swell_register_all_};                            \
-        return &descriptor;                                                                  \
-    }                                                                                        \
+#define SWELL_PLUGIN(LIBRARY_NAME, LIBRARY_VERSION)                                      \
+    static void swell_register_all_(::swell::Registrar& registrar);                      \
+    extern "C" SWELL_PLUGIN_EXPORT const swell_plugin_descriptor* swell_plugin_entry() { \
+        static const swell_plugin_descriptor descriptor{sizeof(swell_plugin_descriptor), \
+                                                        SWELL_PLUGIN_ABI_VERSION,        \
+                                                        SWELL_ABI_FINGERPRINT,           \
+                                                        LIBRARY_NAME,                    \
+                                                        LIBRARY_VERSION,                 \
+                                                        &swell_register_all_};           \
+        return &descriptor;                                                              \
+    }                                                                                    \
     static void swell_register_all_([[maybe_unused]] ::swell::Registrar& registrar)

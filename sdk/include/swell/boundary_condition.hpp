@@ -12,7 +12,7 @@
 namespace swell {
 
 class BoundaryCondition : public PluginObject {
-public:
+  public:
     static constexpr const char* category_name = "boundary";
     ~BoundaryCondition() override;
 

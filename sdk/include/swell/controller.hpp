@@ -15,12 +15,13 @@ namespace swell {
 
 // A force applied at a point fixed in the body.
 struct PointForce {
-    Eigen::Vector3d body_point = Eigen::Vector3d::Zero();  // relative to the centre of mass, body frame
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();       // space frame [N]
+    Eigen::Vector3d body_point =
+        Eigen::Vector3d::Zero();                      // relative to the centre of mass, body frame
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();  // space frame [N]
 };
 
 class Controller : public PluginObject {
-public:
+  public:
     static constexpr const char* category_name = "controller";
     ~Controller() override;
 

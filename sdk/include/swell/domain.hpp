@@ -16,7 +16,8 @@ struct Domain {
     double length(int axis) const { return max[axis] - min[axis]; }
     bool contains(const Eigen::Vector3d& p) const {
         for (int d = 0; d < dimension; ++d)
-            if (p[d] < min[d] || p[d] > max[d]) return false;
+            if (p[d] < min[d] || p[d] > max[d])
+                return false;
         return true;
     }
 };

@@ -11,7 +11,7 @@
 namespace swell {
 
 class EquationOfState : public PluginObject {
-public:
+  public:
     static constexpr const char* category_name = "eos";
     ~EquationOfState() override;
 

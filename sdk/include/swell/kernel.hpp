@@ -12,7 +12,7 @@
 namespace swell {
 
 class Kernel : public PluginObject {
-public:
+  public:
     static constexpr const char* category_name = "kernel";
     ~Kernel() override;
 

@@ -45,9 +45,9 @@ const char* to_string(ValueKind kind);
 
 // How a missing value is treated.
 enum class Presence {
-    Required,     // missing is an error
-    Defaulted,    // missing takes default_value
-    Optional,     // missing stays missing (the feature is off)
+    Required,   // missing is an error
+    Defaulted,  // missing takes default_value
+    Optional,   // missing stays missing (the feature is off)
 };
 
 struct ParameterSpec {
@@ -59,9 +59,9 @@ struct ParameterSpec {
     std::string text;   // one or two sentences for the reference
     std::optional<double> minimum, maximum;
     bool minimum_exclusive = false, maximum_exclusive = false;
-    std::vector<std::string> choices;  // for Choice
-    int length = 0;                    // for Vector: 0 = scene dimension, n = exactly n
-    std::string category;              // for Plugin and PluginList
+    std::vector<std::string> choices;    // for Choice
+    int length = 0;                      // for Vector: 0 = scene dimension, n = exactly n
+    std::string category;                // for Plugin and PluginList
     std::vector<ParameterSpec> members;  // for Object and ObjectList
 
     // Builders. Each returns *this so that declarations read as one expression.
@@ -131,13 +131,16 @@ ParameterSpec plugin_list(std::string name, std::string category);
 // plugin reads through this class has already been checked against its
 // declaration, so the accessors do not fail for declared names.
 class Parameters {
-public:
-    Parameters(const Json& values, std::string pointer) : values_(values), pointer_(std::move(pointer)) {}
+  public:
+    Parameters(const Json& values, std::string pointer)
+        : values_(values), pointer_(std::move(pointer)) {}
 
     double number(const std::string& name) const { return values_.at(name).get<double>(); }
     long long integer(const std::string& name) const { return values_.at(name).get<long long>(); }
     bool boolean(const std::string& name) const { return values_.at(name).get<bool>(); }
-    std::string string(const std::string& name) const { return values_.at(name).get<std::string>(); }
+    std::string string(const std::string& name) const {
+        return values_.at(name).get<std::string>();
+    }
     bool has(const std::string& name) const { return values_.contains(name); }
     Eigen::Vector3d vector3(const std::string& name) const;  // 2D vectors get z = 0
     std::vector<double> numbers(const std::string& name) const {
@@ -147,7 +150,7 @@ public:
     // The JSON pointer of this object in the scene, for messages: "/fluid/eos".
     const std::string& pointer() const { return pointer_; }
 
-private:
+  private:
     const Json& values_;
     std::string pointer_;
 };

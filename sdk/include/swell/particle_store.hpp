@@ -45,14 +45,15 @@ struct VectorColumns {
 };
 
 class ParticleStore {
-public:
+  public:
     explicit ParticleStore(int dimension);
 
     int dimension() const { return dimension_; }
     std::size_t size() const { return kind_.size(); }
 
     // Fields. Declaring an existing field with the same shape does nothing;
-    // with another shape it throws. New points get `initial` in every column.
+    // with another shape it throws, as does a name with a '.' (reserved for
+    // the columns of vector fields). New points get `initial` in every column.
     void declare_scalar(const std::string& name, double initial = 0.0);
     void declare_vector(const std::string& name, double initial = 0.0);
     bool has(const std::string& name) const;
@@ -94,7 +95,7 @@ public:
     void restore(std::vector<Kind> kinds, std::vector<std::uint64_t> ids, std::uint64_t next_id,
                  std::map<std::string, Column> columns);
 
-private:
+  private:
     std::string column_name(const std::string& field, int axis) const;
     Column& column(const std::string& name);
     const Column& column(const std::string& name) const;

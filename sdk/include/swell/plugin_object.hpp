@@ -11,7 +11,7 @@ namespace swell {
 // What every plugin object is. State that changes during a run must round-trip
 // through save_state / restore_state so that checkpoints hold the whole run.
 class PluginObject {
-public:
+  public:
     virtual ~PluginObject();
     // The object's evolving state (not its parameters) as JSON. Stateless
     // objects keep the default, which saves nothing.
@@ -21,11 +21,11 @@ public:
 
 // Facts about the scene a factory may need to build its object.
 struct PluginContext {
-    int dimension = 3;               // 2 or 3
-    double spacing = 0;              // particle spacing dx [m] (0 when the scene has no fluid)
-    double smoothing_length = 0;     // h [m]
-    double rest_density = 0;         // rho0 [kg/m^3]
-    std::string pointer;             // where this object is in the scene, e.g. "/fluid/eos"
+    int dimension = 3;            // 2 or 3
+    double spacing = 0;           // particle spacing dx [m] (0 when the scene has no fluid)
+    double smoothing_length = 0;  // h [m]
+    double rest_density = 0;      // rho0 [kg/m^3]
+    std::string pointer;          // where this object is in the scene, e.g. "/fluid/eos"
 };
 
 }  // namespace swell

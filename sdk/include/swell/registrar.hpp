@@ -31,7 +31,7 @@ struct TypeInfo {
 };
 
 class Registrar {
-public:
+  public:
     virtual ~Registrar();
     virtual void add_type(TypeInfo info) = 0;
 

@@ -16,8 +16,9 @@ struct RigidBodyState {
     Eigen::Vector3d velocity_half = Eigen::Vector3d::Zero();      // U(t - dt/2)
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();           // U(t)
     Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();    // R(t): body -> space
-    Eigen::Vector3d angular_velocity_body_half = Eigen::Vector3d::Zero();  // w^(t - dt/2), body frame
-    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();   // omega(t), space frame
+    Eigen::Vector3d angular_velocity_body_half =
+        Eigen::Vector3d::Zero();                                 // w^(t - dt/2), body frame
+    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // omega(t), space frame
 };
 
 // Total force and torque about the centre of mass, in the space frame.
@@ -27,12 +28,12 @@ struct RigidLoads {
 };
 
 struct RigidStepReport {
-    int iterations = 0;      // fixed-point iterations used (0 when not iterative)
+    int iterations = 0;  // fixed-point iterations used (0 when not iterative)
     bool converged = true;
 };
 
 class RigidIntegrator : public PluginObject {
-public:
+  public:
     static constexpr const char* category_name = "rigid_integrator";
     ~RigidIntegrator() override;
 

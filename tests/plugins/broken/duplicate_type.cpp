@@ -12,4 +12,6 @@ struct AnotherCubicSpline : swell::Kernel {
     double derivative(double) const override { return 0; }
 };
 
-SWELL_PLUGIN("duplicate_type", "1.0") { registrar.add<AnotherCubicSpline>(); }
+SWELL_PLUGIN("duplicate_type", "1.0") {
+    registrar.add<AnotherCubicSpline>();
+}

@@ -7,4 +7,6 @@ struct Other : TestEquationOfState {
     Other(const swell::Parameters&, const swell::PluginContext&) {}
 };
 
-SWELL_PLUGIN("manifest_mismatch", "1.0") { registrar.add<Other>(); }
+SWELL_PLUGIN("manifest_mismatch", "1.0") {
+    registrar.add<Other>();
+}

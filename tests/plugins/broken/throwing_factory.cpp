@@ -12,4 +12,6 @@ struct ThrowingEquationOfState : TestEquationOfState {
     }
 };
 
-SWELL_PLUGIN("throwing_factory", "1.0") { registrar.add<ThrowingEquationOfState>(); }
+SWELL_PLUGIN("throwing_factory", "1.0") {
+    registrar.add<ThrowingEquationOfState>();
+}

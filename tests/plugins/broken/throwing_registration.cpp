@@ -1,4 +1,6 @@
 // A library whose register function throws a non-standard exception.
 #include <swell/swell.hpp>
 
-SWELL_PLUGIN("throwing_registration", "1.0") { throw 42; }
+SWELL_PLUGIN("throwing_registration", "1.0") {
+    throw 42;
+}

@@ -5,8 +5,11 @@
 static void register_nothing(swell::Registrar&) {}
 
 extern "C" SWELL_PLUGIN_EXPORT const swell_plugin_descriptor* swell_plugin_entry() {
-    static const swell_plugin_descriptor d{sizeof(swell_plugin_descriptor), SWELL_PLUGIN_ABI_VERSION,
-                                           "sdk=0.1;stdlib=libstdc++-cxx11abi1;scalar=float", "wrong_fingerprint",
-                                           "1.0", &register_nothing};
+    static const swell_plugin_descriptor d{sizeof(swell_plugin_descriptor),
+                                           SWELL_PLUGIN_ABI_VERSION,
+                                           "sdk=0.1;stdlib=libstdc++-cxx11abi1;scalar=float",
+                                           "wrong_fingerprint",
+                                           "1.0",
+                                           &register_nothing};
     return &d;
 }
