@@ -13,6 +13,7 @@ add_library(swell_core SHARED
   scene/scene_loader.cpp
   scene/scene_reference.cpp
   geometry/lattice.cpp
+  geometry/tank.cpp
   neighbors/cell_list.cpp
   fluid/kernel_table.cpp
   fluid/fluid_rates.cpp
@@ -21,6 +22,7 @@ add_library(swell_core SHARED
   loop/time_loop.cpp
   loop/runner.cpp
   output/atomic_file.cpp
+  output/probes.cpp
   output/progress.cpp
   output/vtk_writer.cpp)
 add_library(swell::core ALIAS swell_core)

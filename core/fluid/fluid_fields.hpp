@@ -8,7 +8,6 @@ constexpr const char* velocity = "velocity";            // u(t), the full-step v
 constexpr const char* velocity_half = "velocity_half";  // u(t - tau/2)
 constexpr const char* acceleration = "acceleration";    // du/dt(t)
 constexpr const char* density = "density";              // rho(t)
-constexpr const char* density_half = "density_half";    // rho(t - tau/2)
 constexpr const char* density_rate = "density_rate";    // drho/dt(t)
 constexpr const char* pressure = "pressure";
 constexpr const char* mass = "mass";

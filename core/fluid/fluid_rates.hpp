@@ -1,6 +1,7 @@
-// Phase "fluid rates": density rate and acceleration of the weakly
-// compressible Euler equations in the paper's anti-symmetrised form
-// (method.md section 1), summed over neighbours of every kind.
+// The fluid's rates: the weakly compressible Euler equations in the paper's
+// anti-symmetrised form (method.md section 1), summed over neighbours of every
+// kind. Two passes, because the time integrator (leapfrog.hpp) needs the
+// accelerations before it can give the continuity equation its velocities.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,17 +13,21 @@
 
 namespace swell {
 
-// Sets "pressure" for every point from "density" (fluid and wall points through
-// the equation of state; rigid and ghost points keep p = p(rho0) = 0 by their rho0).
+// Sets "pressure" for every point from "density" through the equation of state.
+// (Rigid and ghost points hold rho0, so their pressure is p(rho0) = 0.)
 void update_pressure(ParticleStore& particles, const EquationOfState& eos);
 
-// For every fluid and wall point i:
+// Pass 1, for every fluid point i:
+//   du_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij + g
+// from "position", "density" and "pressure"; other kinds get a = 0.
+void compute_accelerations(ParticleStore& particles, const CellList& cells,
+                           const KernelTable& kernel, const Eigen::Vector3d& gravity);
+
+// Pass 2, for every fluid and wall point i:
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij
-// and for every fluid point i:
-//   du_i/dt   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij + g.
-// Wall points get a density rate (their pressure then holds the fluid back, as
-// in dynamic boundary conditions) but no acceleration: they do not move.
-void compute_fluid_rates(ParticleStore& particles, const CellList& cells, const KernelTable& kernel,
-                         const Eigen::Vector3d& gravity);
+// with u the velocities in "velocity_half". Wall points get a density rate too
+// (their pressure then holds the fluid back: dynamic boundary conditions).
+void compute_density_rates(ParticleStore& particles, const CellList& cells,
+                           const KernelTable& kernel);
 
 }  // namespace swell

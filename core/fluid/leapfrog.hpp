@@ -1,20 +1,27 @@
-// Phase "integrate" for the fluid: the paper's leapfrog (eqs. 8-11).
+// The fluid's time integrator: the paper's leapfrog (eqs. 8-11) for velocity
+// and position, with density stepped like position.
 //
-//   u(t + tau/2) = u(t - tau/2) + a(t) tau          (first step: u(0) + a(0) tau/2, eq. 11)
-//   r(t + tau)   = r(t) + u(t + tau/2) tau
-//   u(t + tau)   = u(t + tau/2) + a(t) tau/2        (the velocity the next rates use, eq. 10)
+//   kick:   u(t + tau/2) = u(t - tau/2) + a(t) tau       (first step: u(0) + a(0) tau/2, eq. 11)
+//   drift:  r(t + tau)   = r(t) + u(t + tau/2) tau
+//           rho(t + tau) = rho(t) + drho/dt[u(t + tau/2)] tau
+//           u(t + tau)   = u(t + tau/2) + a(t) tau/2      (eq. 10: the full-step velocity)
 //
-// The paper does not say how density is stepped. We advance it with the same
-// scheme (rho at half steps kicked by drho/dt), so density and velocity share
-// one time-centring; see docs/decisions.md.
+// The paper does not say how density is stepped. Density is a configuration
+// variable like position (in summation form rho = sum m W(r)), so it drifts
+// with the half-step velocities, and the continuity equation is evaluated
+// after the kick. Stepping it "like velocity" instead (half-step values kicked
+// by a rate from the extrapolated full-step velocity) makes every acoustic
+// mode grow by 1 + O((c k tau)^4) per step, while this scheme is neutrally
+// stable up to c k tau = 2 (docs/decisions.md has the analysis).
 #pragma once
 
 #include "swell/particle_store.hpp"
 
 namespace swell {
 
-// Fluid points: velocity, position and density. Wall points: density only
-// (they stay in place with their prescribed velocity).
-void leapfrog_step(ParticleStore& particles, double dt, bool first_step);
+// Fluid points: u(t - tau/2) -> u(t + tau/2) in "velocity_half".
+void kick(ParticleStore& particles, double dt, bool first_step);
+// Fluid points: position, density and full-step velocity; wall points: density.
+void drift(ParticleStore& particles, double dt);
 
 }  // namespace swell

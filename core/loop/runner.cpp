@@ -12,6 +12,7 @@
 #include "errors.hpp"
 #include "loop/simulation.hpp"
 #include "output/atomic_file.hpp"
+#include "output/probes.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
 #include "swell/version.hpp"
@@ -87,7 +88,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     std::string phases;
     for (const auto& ph : simulation.phases())
         phases += (phases.empty() ? "" : " -> ") + ph;
-    log->info("phases per step: {}", phases);
+    log->info("phases per step: {}", phases.empty() ? std::string("(none)") : phases);
     for (const auto& lib : scene.registry->loaded_libraries())
         log->info("plugin library {} {} ({})", lib.name, lib.version, lib.file.string());
 
@@ -111,6 +112,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     const bool vtk = output["vtk"].get<bool>();
     VtkSeries frames(result.folder);
     SeriesCsv series(result.folder / "series.csv");
+    Probes probes(scene.resolved["probes"], result.folder / "probes.csv", scene.dimension);
     Progress progress(simulation.end_time(), output["progress_seconds"].get<double>(),
                       options.quiet);
 
@@ -137,12 +139,15 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     std::string failure;
     try {
         write_outputs(true);
+        probes.sample(simulation, true);
         while (!simulation.finished()) {
             simulation.step();
             write_outputs(false);
+            probes.sample(simulation);
             progress.update(simulation.time(), simulation.steps());
         }
         write_outputs(true);
+        probes.sample(simulation, true);
         progress.finish(simulation.time(), simulation.steps());
     } catch (const RunError& e) {
         progress.finish(simulation.time(), simulation.steps());

@@ -10,6 +10,7 @@
 #include "fluid/fluid_fields.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "geometry/lattice.hpp"
+#include "geometry/tank.hpp"
 
 namespace swell {
 
@@ -71,7 +72,6 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
             particles_.declare_vector(name);
         particles_.declare_scalar(field::density, fluid_->rest_density);
-        particles_.declare_scalar(field::density_half, fluid_->rest_density);
         particles_.declare_scalar(field::density_rate);
         particles_.declare_scalar(field::pressure);
         particles_.declare_scalar(field::mass, fluid_->point_mass);
@@ -81,11 +81,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
                            "/fluid/blocks/" + std::to_string(b));
         for (std::size_t w = 0; w < s["walls"].size(); ++w)
             add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
-        phases_ = {
-            "boundaries (before forces)",     "neighbour search", "fluid rates", "integration",
-            "boundaries (after integration)", "health checks"};
-    } else {
-        phases_ = {"boundaries (before forces)", "boundaries (after integration)"};
+        for (std::size_t t = 0; t < s["tanks"].size(); ++t)
+            add_tank_points(s["tanks"][t]);
     }
 
     for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
@@ -98,8 +95,71 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         }
         domain_open_ = domain_open_ || boundaries_.back()->opens_domain();
     }
+    // The phases this scene runs, in the order of Simulation::step(); the others return at once.
+    const bool bc = !boundaries_.empty();
+    if (bc)
+        phases_.push_back("boundaries (before forces)");
+    if (fluid_) {
+        for (const char* phase :
+             {"neighbour search", "fluid forces", "kick", "continuity", "drift"})
+            phases_.push_back(phase);
+    }
+    if (bc)
+        phases_.push_back("boundaries (after integration)");
     if (fluid_)
+        phases_.push_back("health checks");
+
+    if (fluid_) {
+        if (s["fluid"].contains("hydrostatic_surface"))
+            set_hydrostatic_density(to_vector(s["fluid"]["hydrostatic_surface"]));
         update_pressure(particles_, *fluid_->eos);
+    }
+}
+
+void Simulation::add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
+                                          const Eigen::Vector3d& velocity) {
+    const std::size_t first = particles_.add_points(points.size(), kind);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        particles_.set_vector_at(field::position, first + k, points[k]);
+        particles_.set_vector_at(field::velocity, first + k, velocity);
+        particles_.set_vector_at(field::velocity_half, first + k, velocity);
+    }
+}
+
+void Simulation::add_tank_points(const Json& tank) {
+    int layers = static_cast<int>(tank["layers"].get<long long>());
+    if (layers == 0)  // enough to cover the support from the innermost fluid layer
+        layers = static_cast<int>(std::ceil(fluid_->table.radius() / fluid_->spacing - 1e-9));
+    add_points_with_velocity(
+        tank_walls(to_vector(tank["min"]), to_vector(tank["max"]), fluid_->spacing, layers,
+                   tank["open_top"].get<bool>(), particles_.dimension()),
+        Kind::Wall, to_vector(tank["velocity"]));
+}
+
+// Starts fluid and wall points at p = rho0 g.(x - surface) where that is
+// positive, so that a tank at rest starts at rest instead of falling into its
+// own compression wave. The density follows from inverting the equation of
+// state by bisection, which works for any monotone plugin.
+void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface) {
+    const double rho0 = fluid_->rest_density;
+    double* rho = particles_.scalar(field::density);
+    const Kind* kind = particles_.kind();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
+            continue;
+        const double target =
+            rho0 * gravity_.dot(particles_.vector_at(field::position, i) - surface);
+        if (target <= 0)
+            continue;
+        double lo = rho0, hi = 2 * rho0;
+        for (int iteration = 0; iteration < 60; ++iteration) {
+            const double mid = 0.5 * (lo + hi);
+            double p = 0;
+            fluid_->eos->pressure(&mid, &p, 1);
+            (p < target ? lo : hi) = mid;
+        }
+        rho[i] = 0.5 * (lo + hi);
+    }
 }
 
 void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind kind,
@@ -110,13 +170,7 @@ void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind
         source.fail(pointer, "expected a box at least one spacing (" +
                                  Json(fluid_->spacing).dump() +
                                  ") wide along every axis, found one that holds no point");
-    const std::size_t first = particles_.add_points(points.size(), kind);
-    const Eigen::Vector3d velocity = to_vector(box["velocity"]);
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        particles_.set_vector_at(field::position, first + k, points[k]);
-        particles_.set_vector_at(field::velocity, first + k, velocity);
-        particles_.set_vector_at(field::velocity_half, first + k, velocity);
-    }
+    add_points_with_velocity(points, kind, to_vector(box["velocity"]));
 }
 
 StepContext Simulation::context() {

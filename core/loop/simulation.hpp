@@ -76,14 +76,20 @@ class Simulation {
 
   private:
     StepContext context();
+    void add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
+                                  const Eigen::Vector3d& velocity);
+    void add_tank_points(const Json& tank);
+    void set_hydrostatic_density(const Eigen::Vector3d& surface);
     void add_box_points(const SceneSource& source, const Json& box, Kind kind,
                         const std::string& pointer);
 
     // The phases of one step (time_loop.cpp).
     void apply_boundaries_before_forces();
     void find_neighbours();
-    void compute_rates();
-    void integrate();
+    void compute_forces();
+    void kick_velocities();
+    void compute_density_rates();
+    void drift();
     void apply_boundaries_after_integration();
     void check_health();
 

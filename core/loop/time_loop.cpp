@@ -36,9 +36,11 @@ class PhaseTimer {
 void Simulation::step() {
     apply_boundaries_before_forces();  // 1. spawn, convert and remove points
     find_neighbours();                 // 2. cell lists over all points
-    compute_rates();                   // 3. EOS, density rates, accelerations
+    compute_forces();                  // 3. pressure from density, accelerations at t
     // 4-5. rigid bodies and controllers join here (issues 4 and 5).
-    integrate();                           // 6. leapfrog
+    kick_velocities();                     // 6a. u(t - tau/2) -> u(t + tau/2)
+    compute_density_rates();               // 6b. continuity with u(t + tau/2)
+    drift();                               // 6c. positions and densities to t + tau
     apply_boundaries_after_integration();  // wrap periodic axes, freeze ghosts
     time_ += dt_;
     ++step_;
@@ -66,19 +68,33 @@ void Simulation::find_neighbours() {
     }
 }
 
-void Simulation::compute_rates() {
+void Simulation::compute_forces() {
     if (!fluid_)
         return;
-    PhaseTimer timer(clock_, "fluid rates");
+    PhaseTimer timer(clock_, "fluid forces");
     update_pressure(particles_, *fluid_->eos);
-    compute_fluid_rates(particles_, cells_, fluid_->table, gravity_);
+    compute_accelerations(particles_, cells_, fluid_->table, gravity_);
 }
 
-void Simulation::integrate() {
+void Simulation::kick_velocities() {
     if (!fluid_)
         return;
     PhaseTimer timer(clock_, "integration");
-    leapfrog_step(particles_, dt_, step_ == 0);
+    kick(particles_, dt_, step_ == 0);
+}
+
+void Simulation::compute_density_rates() {
+    if (!fluid_)
+        return;
+    PhaseTimer timer(clock_, "continuity");
+    swell::compute_density_rates(particles_, cells_, fluid_->table);
+}
+
+void Simulation::drift() {
+    if (!fluid_)
+        return;
+    PhaseTimer timer(clock_, "integration");
+    swell::drift(particles_, dt_);
 }
 
 void Simulation::apply_boundaries_after_integration() {

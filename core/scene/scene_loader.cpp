@@ -80,12 +80,15 @@ void check_consistency(const SceneSource& source, const Json& scene, int dimensi
         for (std::size_t i = 0; i < scene["fluid"]["blocks"].size(); ++i)
             check_box(source, scene["fluid"]["blocks"][i], "/fluid/blocks/" + std::to_string(i),
                       dimension);
-    for (std::size_t i = 0; i < scene["walls"].size(); ++i) {
-        check_box(source, scene["walls"][i], "/walls/" + std::to_string(i), dimension);
-        if (!scene.contains("fluid"))
-            source.fail(
-                "/walls/" + std::to_string(i),
-                "walls take their point spacing from /fluid/spacing, but the scene has no /fluid");
+    for (const char* walls : {"walls", "tanks"}) {
+        for (std::size_t i = 0; i < scene[walls].size(); ++i) {
+            const std::string pointer = std::string("/") + walls + "/" + std::to_string(i);
+            check_box(source, scene[walls][i], pointer, dimension);
+            if (!scene.contains("fluid"))
+                source.fail(pointer, std::string(walls) +
+                                         " take their point spacing from /fluid/spacing, but the "
+                                         "scene has no /fluid");
+        }
     }
     const double step = scene["time"]["step"].get<double>(),
                  end = scene["time"]["end"].get<double>();

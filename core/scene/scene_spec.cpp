@@ -16,6 +16,20 @@ std::vector<ParameterSpec> make_scene_members() {
     fluid_block.push_back(
         vector("velocity").default_value(0.0).unit_of("m/s").describe("initial velocity"));
 
+    auto tank = box_members("inside of the tank (the fluid's side of its walls)");
+    tank.push_back(boolean("open_top")
+                       .default_value(true)
+                       .describe("leave the face at max of the last axis (y in 2D, z in 3D) open"));
+    tank.push_back(integer("layers").default_value(0).at_least(0).describe(
+        "layers of wall points; 0 = enough to cover the kernel support, ceil(support h / "
+        "spacing)"));
+    tank.push_back(
+        vector("velocity")
+            .default_value(0.0)
+            .unit_of("m/s")
+            .describe(
+                "prescribed velocity the wall points carry in the SPH sums; they do not move"));
+
     auto wall_box = box_members("wall block, filled with fixed points at the fluid spacing");
     wall_box.push_back(
         vector("velocity")
@@ -66,12 +80,24 @@ std::vector<ParameterSpec> make_scene_members() {
                 object_list("blocks", fluid_block)
                     .default_value(Json::array())
                     .describe("boxes filled with fluid points"),
+                vector("hydrostatic_surface")
+                    .optional()
+                    .unit_of("m")
+                    .describe("a point of the free surface: fluid and wall points start at the "
+                              "hydrostatic "
+                              "pressure rho0 g.(x - surface) where positive (density from the "
+                              "equation of "
+                              "state); absent = every point starts at rho0"),
             })
             .optional()
             .describe("the fluid; a scene without it has no fluid phases"),
         object_list("walls", wall_box)
             .default_value(Json::array())
             .describe("fixed boundary points"),
+        object_list("tanks", tank)
+            .default_value(Json::array())
+            .describe(
+                "boxes walled on every side (but the top, when open) with fixed boundary points"),
         plugin_list("boundaries", "boundary")
             .default_value(Json::array())
             .describe("boundary conditions (periodic axes, inflow, outflow, ...)"),
@@ -96,6 +122,23 @@ std::vector<ParameterSpec> make_scene_members() {
                })
             .default_value(Json::object())
             .describe("what the run writes into its folder"),
+        object(
+            "probes",
+            {
+                number("every").default_value(0.0).at_least(0).unit_of("s").describe(
+                    "simulated time between samples; 0 = every step"),
+                choice("front", {"none", "x", "y", "z"})
+                    .default_value("none")
+                    .describe("record the surge front: the largest coordinate of a fluid point "
+                              "along this "
+                              "axis plus half a spacing"),
+                object_list("pressure", {vector("point").unit_of("m").describe("where to sample")})
+                    .default_value(Json::array())
+                    .describe("record the fluid's pressure at points (Shepard-normalised SPH "
+                              "interpolation over fluid points)"),
+            })
+            .default_value(Json::object())
+            .describe("time series written to probes.csv (no file when nothing is asked for)"),
         object("checks",
                {
                    number("min_density_ratio")

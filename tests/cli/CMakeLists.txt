@@ -92,7 +92,7 @@ add_test(NAME cli.empty_scene_loads_nothing
   COMMAND $<TARGET_FILE:swell> run empty_domain.json --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/empty
   WORKING_DIRECTORY "${scenes}")
 set_tests_properties(cli.empty_scene_loads_nothing PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
-  PASS_REGULAR_EXPRESSION "3D, 0 points: .*; fields: position\n.*phases per step: boundaries \\(before forces\\) -> boundaries \\(after integration\\)\n"
+  PASS_REGULAR_EXPRESSION "3D, 0 points: .*; fields: position\n.*phases per step: \\(none\\)\n"
   FAIL_REGULAR_EXPRESSION "plugin library")
 add_test(NAME cli.tank_loads_only_named_plugins
   COMMAND $<TARGET_FILE:swell> run ${valid} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/tank)

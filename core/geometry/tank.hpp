@@ -1,0 +1,19 @@
+// The walls of a tank: layers of points around an inner box, on the same
+// lattice as a fluid block that fills the inner box.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace swell {
+
+// Points at inner_min + spacing (k + 1/2) for k from -layers to n + layers - 1
+// along every axis (n = the inner box's side in spacings), minus those inside
+// the inner box; with open_top, minus those above the inner box along the last
+// axis (y in 2D, z in 3D) as well.
+std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
+                                        const Eigen::Vector3d& inner_max, double spacing,
+                                        int layers, bool open_top, int dimension);
+
+}  // namespace swell

@@ -1,0 +1,87 @@
+#include "output/probes.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "fluid/fluid_fields.hpp"
+
+namespace swell {
+
+Probes::Probes(const nlohmann::json& spec, const std::filesystem::path& file, int dimension) {
+    every_ = spec["every"].get<double>();
+    const std::string front = spec["front"].get<std::string>();
+    if (front != "none")
+        front_axis_ = front[0] - 'x';
+    for (const auto& p : spec["pressure"]) {
+        Eigen::Vector3d point = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dimension; ++d)
+            point[d] = p["point"][d].get<double>();
+        points_.push_back(point);
+    }
+    if (!active())
+        return;
+    out_.open(file);
+    out_ << "time,step";
+    if (front_axis_ >= 0)
+        out_ << ",front_" << front;
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        out_ << ",pressure_" << k;
+    out_ << "\n";
+    out_.precision(10);
+}
+
+void Probes::sample(const Simulation& simulation, bool force) {
+    if (!active() || !simulation.fluid() || last_step_ == simulation.steps())
+        return;
+    const bool due = simulation.time() + 1e-9 * simulation.time_step() >= next_;
+    if (!due && !force)
+        return;
+    if (every_ > 0)
+        while (next_ <= simulation.time() + 1e-9 * simulation.time_step())
+            next_ += every_;
+    last_step_ = simulation.steps();
+    out_ << simulation.time() << ',' << simulation.steps();
+    if (front_axis_ >= 0)
+        out_ << ',' << surge_front(simulation, front_axis_);
+    for (const auto& p : points_)
+        out_ << ',' << pressure_at(simulation, p);
+    out_ << '\n';
+    out_.flush();
+}
+
+double Probes::surge_front(const Simulation& simulation, int axis) {
+    const auto& particles = simulation.particles();
+    const double* x = particles.vector(field::position).c[axis];
+    double front = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.kind()[i] == Kind::Fluid)
+            front = std::max(front, x[i]);
+    return front + 0.5 * simulation.fluid()->spacing;
+}
+
+double Probes::pressure_at(const Simulation& simulation, const Eigen::Vector3d& point) {
+    const auto& particles = simulation.particles();
+    const auto& table = simulation.fluid()->table;
+    const ConstVectorColumns x = particles.vector(field::position);
+    const double* p = particles.scalar(field::pressure);
+    const double* rho = particles.scalar(field::density);
+    const double* m = particles.scalar(field::mass);
+    double weighted = 0, weights = 0;
+    for (std::size_t j = 0; j < particles.size(); ++j) {
+        if (particles.kind()[j] != Kind::Fluid)
+            continue;
+        double r2 = 0;
+        for (int d = 0; d < particles.dimension(); ++d)
+            r2 += (point[d] - x.c[d][j]) * (point[d] - x.c[d][j]);
+        if (r2 >= table.radius() * table.radius())
+            continue;
+        double w, f;
+        table.evaluate(std::sqrt(r2), w, f);
+        const double volume_weight = w * m[j] / rho[j];
+        weighted += p[j] * volume_weight;
+        weights += volume_weight;
+    }
+    return weights > 0 ? weighted / weights : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace swell

@@ -1,0 +1,38 @@
+// Probes: time series of measured quantities (the surge front, the pressure at
+// points), written to probes.csv in the run folder.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "loop/simulation.hpp"
+
+namespace swell {
+
+class Probes {
+  public:
+    // `spec` is the resolved /probes object. No file is made when it asks for nothing.
+    Probes(const nlohmann::json& spec, const std::filesystem::path& file, int dimension);
+    bool active() const { return front_axis_ >= 0 || !points_.empty(); }
+    // Samples when due (and always when force is set).
+    void sample(const Simulation& simulation, bool force = false);
+
+    // The largest coordinate of a fluid point along `axis`, plus half a spacing.
+    static double surge_front(const Simulation& simulation, int axis);
+    // Shepard-normalised SPH interpolation of the fluid's pressure at `point`;
+    // NaN when no fluid point is within the support.
+    static double pressure_at(const Simulation& simulation, const Eigen::Vector3d& point);
+
+  private:
+    double every_ = 0, next_ = 0;
+    long long last_step_ = -1;
+    int front_axis_ = -1;
+    std::vector<Eigen::Vector3d> points_;
+    std::ofstream out_;
+};
+
+}  // namespace swell
