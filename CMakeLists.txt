@@ -29,7 +29,8 @@ if(SWELL_WERROR)
   add_compile_options(-Werror)
 endif()
 if(SWELL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 keeps the instrumented build quick to compile and fast enough to run.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

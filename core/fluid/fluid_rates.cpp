@@ -11,16 +11,24 @@ void update_pressure(ParticleStore& particles, const EquationOfState& eos) {
                  particles.size());
 }
 
-void compute_accelerations(ParticleStore& particles, const CellList& cells,
-                           const KernelTable& kernel, const Eigen::Vector3d& gravity) {
+namespace {
+
+// The pair loop of pass 1, compiled twice: with and without the viscosity
+// term, so that a scene without viscosity does not pay for it in the hot loop.
+template <bool with_viscosity>
+void accelerations(ParticleStore& particles, const CellList& cells, const KernelTable& kernel,
+                   const Eigen::Vector3d& gravity, const ArtificialViscosity& viscosity) {
     const int dim = particles.dimension();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const ConstVectorColumns u = std::as_const(particles).vector(field::velocity);
     const VectorColumns a = particles.vector(field::acceleration);
     const double* rho = particles.scalar(field::density);
     const double* p = particles.scalar(field::pressure);
     const double* m = particles.scalar(field::mass);
     const Kind* kind = particles.kind();
+    const double alpha_c_h = viscosity.alpha * viscosity.sound_speed * viscosity.h;
+    const double eta2 = 0.01 * viscosity.h * viscosity.h;
 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -30,13 +38,23 @@ void compute_accelerations(ParticleStore& particles, const CellList& cells,
             continue;
         }
         const double pi_over_rho2 = p[i] / (rho[i] * rho[i]);
+        const double ui = u.c[0][i], vi = u.c[1][i], wi = dim == 3 ? u.c[2][i] : 0.0;
         double ax = 0, ay = 0, az = 0;
         cells.for_each_neighbour(static_cast<std::size_t>(i), x,
                                  [&](std::uint32_t j, double dx, double dy, double dz, double r) {
                                      double w, f;
                                      kernel.evaluate(r, w, f);
-                                     const double s =
-                                         m[j] * (pi_over_rho2 + p[j] / (rho[j] * rho[j])) * f;
+                                     double s = pi_over_rho2 + p[j] / (rho[j] * rho[j]);
+                                     if constexpr (with_viscosity) {
+                                         const double dot =
+                                             (ui - u.c[0][j]) * dx + (vi - u.c[1][j]) * dy +
+                                             (dim == 3 ? (wi - u.c[2][j]) * dz : 0.0);
+                                         if (dot < 0) {
+                                             const double mu = dot / (r * r + eta2);
+                                             s -= alpha_c_h * mu / (0.5 * (rho[i] + rho[j]));
+                                         }
+                                     }
+                                     s *= m[j] * f;
                                      ax -= s * dx;
                                      ay -= s * dy;
                                      az -= s * dz;
@@ -46,6 +64,17 @@ void compute_accelerations(ParticleStore& particles, const CellList& cells,
         if (dim == 3)
             a.c[2][i] = az + gravity[2];
     }
+}
+
+}  // namespace
+
+void compute_accelerations(ParticleStore& particles, const CellList& cells,
+                           const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                           const ArtificialViscosity& viscosity) {
+    if (viscosity.alpha > 0)
+        accelerations<true>(particles, cells, kernel, gravity, viscosity);
+    else
+        accelerations<false>(particles, cells, kernel, gravity, viscosity);
 }
 
 void compute_density_rates(ParticleStore& particles, const CellList& cells,

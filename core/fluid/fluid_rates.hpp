@@ -17,11 +17,21 @@ namespace swell {
 // (Rigid and ghost points hold rho0, so their pressure is p(rho0) = 0.)
 void update_pressure(ParticleStore& particles, const EquationOfState& eos);
 
+// Monaghan's (1992) artificial viscosity: Pi_ij = -alpha c h mu_ij / rho_ij for
+// approaching pairs (u_ij . r_ij < 0), mu_ij = u_ij . r_ij / (r^2 + 0.01 h^2),
+// rho_ij the mean density. Off (alpha = 0) in the paper's scenes.
+struct ArtificialViscosity {
+    double alpha = 0;        // 0 = off: the pair loop then has no viscosity term at all
+    double sound_speed = 0;  // c
+    double h = 0;            // smoothing length
+};
+
 // Pass 1, for every fluid point i:
-//   du_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij + g
-// from "position", "density" and "pressure"; other kinds get a = 0.
+//   du_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
+// from "position", "density", "pressure" (and "velocity" for Pi); other kinds get a = 0.
 void compute_accelerations(ParticleStore& particles, const CellList& cells,
-                           const KernelTable& kernel, const Eigen::Vector3d& gravity);
+                           const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                           const ArtificialViscosity& viscosity = {});
 
 // Pass 2, for every fluid and wall point i:
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij

@@ -67,6 +67,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context);
         model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context);
         model.table = KernelTable(*model.kernel, model.h, dim);
+        model.viscosity = {f["artificial_viscosity"].get<double>(), model.eos->sound_speed(),
+                           model.h};
         fluid_ = std::move(model);
 
         for (const char* name : {field::velocity, field::velocity_half, field::acceleration})

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
 #include "neighbors/cell_list.hpp"
 #include "scene/scene_loader.hpp"
@@ -27,6 +28,7 @@ struct FluidModel {
     std::unique_ptr<EquationOfState> eos;
     KernelTable table;
     double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
+    ArtificialViscosity viscosity;  // alpha = 0 unless the scene asks for it
 };
 
 // Wall time spent in each named phase of the loop.

@@ -73,7 +73,7 @@ void Simulation::compute_forces() {
         return;
     PhaseTimer timer(clock_, "fluid forces");
     update_pressure(particles_, *fluid_->eos);
-    compute_accelerations(particles_, cells_, fluid_->table, gravity_);
+    compute_accelerations(particles_, cells_, fluid_->table, gravity_, fluid_->viscosity);
 }
 
 void Simulation::kick_velocities() {

@@ -80,6 +80,11 @@ std::vector<ParameterSpec> make_scene_members() {
                 object_list("blocks", fluid_block)
                     .default_value(Json::array())
                     .describe("boxes filled with fluid points"),
+                number("artificial_viscosity")
+                    .default_value(0.0)
+                    .at_least(0)
+                    .describe("alpha of Monaghan's artificial viscosity; 0 (off) in the paper's "
+                              "scenes, about 0.01-0.1 to damp noise in validation tanks"),
                 vector("hydrostatic_surface")
                     .optional()
                     .unit_of("m")

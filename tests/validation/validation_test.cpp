@@ -1,0 +1,208 @@
+// Physics against exact answers and published data, on the project's own
+// scenes at the resolutions their files give (or coarser, where said).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fluid/fluid_fields.hpp"
+#include "loop/simulation.hpp"
+#include "output/probes.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace {
+
+using swell::Kind;
+
+const std::string scenes = SWELL_SOURCE_DIR "/scenes/";
+
+swell::LoadedScene load(const std::string& file, const std::vector<std::string>& sets = {}) {
+    std::vector<swell::SetOverride> overrides;
+    for (const auto& s : sets)
+        overrides.push_back(swell::parse_set_override(s));
+    return swell::load_scene(scenes + file, overrides);
+}
+
+// Steps to the scene's end, calling observe() after every step.
+void run(swell::Simulation& simulation,
+         const std::function<void(const swell::Simulation&)>& observe) {
+    while (!simulation.finished()) {
+        simulation.step();
+        observe(simulation);
+    }
+}
+
+// Martin & Moyce (1952), n^2 = 2: (T, Z) rows.
+std::vector<std::pair<double, double>> surge_front_data() {
+    std::ifstream in(SWELL_SOURCE_DIR "/tests/data/martin_moyce_1952_surge_front.csv");
+    std::vector<std::pair<double, double>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'T')
+            continue;
+        std::istringstream s(line);
+        double t, z;
+        char comma;
+        s >> t >> comma >> z;
+        rows.emplace_back(t, z);
+    }
+    return rows;
+}
+
+double interpolate(const std::vector<std::pair<double, double>>& series, double x) {
+    for (std::size_t k = 1; k < series.size(); ++k)
+        if (series[k].first >= x) {
+            const auto& [x0, y0] = series[k - 1];
+            const auto& [x1, y1] = series[k];
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+        }
+    return series.back().second;
+}
+
+struct FrontComparison {
+    double worst_error = 0;  // largest |Z - Z_data| / Z_data over T in [0.5, 3]
+    double speed = 0;        // dZ/dT of the run over T in [2.5, 3]
+    double data_speed = 0;   // dZ/dT of the data over T in [2.5, 3]
+};
+
+// The dam-break front Z(T) of a run against the data.
+FrontComparison compare_front(swell::LoadedScene scene, double a) {
+    swell::Simulation simulation(scene);
+    const double time_scale = std::sqrt(2 * 9.81 / a);
+    std::vector<std::pair<double, double>> front;  // (T, Z)
+    front.emplace_back(0, swell::Probes::surge_front(simulation, 0) / a);
+    run(simulation, [&](const swell::Simulation& s) {
+        front.emplace_back(s.time() * time_scale, swell::Probes::surge_front(s, 0) / a);
+    });
+    FrontComparison c;
+    const auto data = surge_front_data();
+    for (const auto& [t, z] : data) {
+        if (t < 0.5 || t > 3.0)
+            continue;
+        const double error = std::abs(interpolate(front, t) - z) / z;
+        c.worst_error = std::max(c.worst_error, error);
+        std::printf("  T = %.2f  Z data %.2f  swell %.3f  error %+.1f%%\n", t, z,
+                    interpolate(front, t), 100 * (interpolate(front, t) - z) / z);
+    }
+    c.speed = (interpolate(front, 3.0) - interpolate(front, 2.5)) / 0.5;
+    c.data_speed = (interpolate(data, 3.0) - interpolate(data, 2.5)) / 0.5;
+    std::printf("  front speed over T in [2.5, 3]: swell %.3f, data %.3f\n", c.speed, c.data_speed);
+    return c;
+}
+
+}  // namespace
+
+// p = rho0 g (H - y) after settling: slope within 3%, bottom pressure within
+// 5%, density within 1% of rho0, and the velocity noise decaying.
+TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) {
+    auto scene = load("hydrostatic/hydrostatic_2d.json");
+    swell::Simulation simulation(scene);
+    const double rho0 = 1000, g = 9.81, depth = 0.2;
+    std::vector<double> kinetic;  // every 0.1 s
+    double next = 0.1;
+    run(simulation, [&](const swell::Simulation& s) {
+        if (s.time() + 1e-9 >= next) {
+            kinetic.push_back(s.kinetic_energy());
+            next += 0.1;
+        }
+    });
+    // Least-squares fit p = A + B y over the fluid points at the end.
+    const auto& p = simulation.particles();
+    const double* y = p.vector(swell::field::position).c[1];
+    const double* pressure = p.scalar(swell::field::pressure);
+    double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind()[i] != Kind::Fluid)
+            continue;
+        n += 1;
+        sy += y[i];
+        sp += pressure[i];
+        syy += y[i] * y[i];
+        syp += y[i] * pressure[i];
+    }
+    const double slope = (n * syp - sy * sp) / (n * syy - sy * sy);
+    const double bottom = (sp - slope * sy) / n;
+    std::printf(
+        "slope %.1f Pa/m (exact %.1f), bottom %.1f Pa (exact %.1f), max density deviation %.4f\n",
+        -slope, rho0 * g, bottom, rho0 * g * depth, simulation.max_density_deviation());
+    EXPECT_NEAR(-slope / (rho0 * g), 1.0, 0.03);
+    EXPECT_NEAR(bottom / (rho0 * g * depth), 1.0, 0.05);
+    EXPECT_LT(simulation.max_density_deviation(), 0.01);
+    // Noise decays: the kinetic energy of the last half second is below the
+    // peak of the first second, and small against the potential energy scale
+    // of a 0.2 m column (rho0 g H^2 / 2 * width = 98 J per metre).
+    ASSERT_GE(kinetic.size(), 20u);
+    const double early = *std::max_element(kinetic.begin(), kinetic.begin() + 10);
+    const double late = *std::max_element(kinetic.end() - 5, kinetic.end());
+    std::printf("kinetic energy: peak of the first second %.3g J, of the last half second %.3g J\n",
+                early, late);
+    EXPECT_LT(late, early);
+    EXPECT_LT(late, 1e-3 * 98.0);
+}
+
+// Total fluid mass in a closed tank: points are neither lost nor created and
+// their masses are constant, so the sum is constant to the last bit.
+TEST(Conservation, MassInAClosedTank) {
+    auto scene = load("hydrostatic/hydrostatic_2d.json", {"/time/end=0.1"});
+    swell::Simulation simulation(scene);
+    const double mass = simulation.total_mass();
+    const std::size_t fluid = simulation.particles().count(Kind::Fluid);
+    run(simulation, [&](const swell::Simulation& s) {
+        ASSERT_EQ(s.total_mass(), mass);
+        ASSERT_EQ(s.particles().count(Kind::Fluid), fluid);
+    });
+}
+
+// Momentum in a periodic box without gravity: the anti-symmetrised pressure
+// force is equal and opposite for every pair, so the total momentum of two
+// shearing, colliding streams stays at its initial value (zero) to rounding.
+TEST(Conservation, MomentumInAPeriodicBox) {
+    auto scene = load("../tests/scenes/periodic_streams_2d.json");
+    swell::Simulation simulation(scene);
+    const auto momentum = [](const swell::Simulation& s) {
+        const auto& p = s.particles();
+        const auto u = p.vector(swell::field::velocity_half);
+        const double* m = p.scalar(swell::field::mass);
+        double px = 0, py = 0, scale = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            px += m[i] * u.c[0][i];
+            py += m[i] * u.c[1][i];
+            scale += m[i] * std::hypot(u.c[0][i], u.c[1][i]);
+        }
+        return std::array<double, 3>{px, py, scale};
+    };
+    double worst = 0, scale = 0;
+    run(simulation, [&](const swell::Simulation& s) {
+        const auto [px, py, sc] = momentum(s);
+        worst = std::max(worst, std::hypot(px, py));
+        scale = std::max(scale, sc);
+    });
+    std::printf("largest |total momentum| %.3g against sum m|u| %.3g\n", worst, scale);
+    EXPECT_GT(simulation.max_density_deviation(), 1e-4);  // the streams did interact
+    // Rounding: each step adds ~N eps sum m|u|; over 1000 steps 1e-10 is a generous bound.
+    EXPECT_LT(worst, 1e-10 * scale);
+}
+
+// The Martin & Moyce surge front. The converged inviscid front (a/25 and a/50
+// agree within 2%) runs 15-18% ahead of the data for T in [0.8, 2] and within
+// 10% from T = 2.5: the experiment lags early (the gate's opening, the floor's
+// friction), which an inviscid model on a free-slip floor has not. So the
+// tests hold the front within 20% of the data over T in [0.5, 3], and its
+// speed over T in [2.5, 3] within 10% of the measured speed (docs/decisions.md).
+TEST(DamBreak, Front2dFollowsMartinMoyce) {
+    const FrontComparison c = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
+    EXPECT_LT(c.worst_error, 0.20);
+    EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
+}
+
+// The same column in 3D at coarse resolution (a / 10), to T = 3.
+TEST(DamBreak, Front3dCoarseFollowsMartinMoyce) {
+    const FrontComparison c =
+        compare_front(load("dam_break/dam_break_3d.json", {"/time/end=0.215"}), 0.1);
+    EXPECT_LT(c.worst_error, 0.20);
+    EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.15);
+}
