@@ -19,9 +19,12 @@ add_library(swell_core SHARED
   fluid/fluid_rates.cpp
   fluid/leapfrog.cpp
   loop/simulation.cpp
+  rigid/body_geometry.cpp
+  rigid/rigid_coupling.cpp
   loop/time_loop.cpp
   loop/runner.cpp
   output/atomic_file.cpp
+  output/body_series.cpp
   output/probes.cpp
   output/progress.cpp
   output/vtk_writer.cpp)

@@ -2,3 +2,4 @@
 add_subdirectory(kernels)
 add_subdirectory(eos)
 add_subdirectory(boundaries)
+add_subdirectory(rigid)

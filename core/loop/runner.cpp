@@ -12,6 +12,7 @@
 #include "errors.hpp"
 #include "loop/simulation.hpp"
 #include "output/atomic_file.hpp"
+#include "output/body_series.hpp"
 #include "output/probes.hpp"
 #include "output/progress.hpp"
 #include "output/vtk_writer.hpp"
@@ -92,6 +93,15 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     for (const auto& lib : scene.registry->loaded_libraries())
         log->info("plugin library {} {} ({})", lib.name, lib.version, lib.file.string());
 
+    for (const auto& b : simulation.bodies()) {
+        const auto& st = b.state;
+        log->info(
+            "body '{}': mass {:.6g} kg, centre of mass ({:.6g}, {:.6g}, {:.6g}), principal inertia "
+            "({:.6g}, {:.6g}, {:.6g}) kg m^2{}",
+            b.name, st.mass, st.position[0], st.position[1], st.position[2],
+            st.principal_inertia[0], st.principal_inertia[1], st.principal_inertia[2],
+            b.hold_until > 0 ? fmt::format(", held until t = {} s", b.hold_until) : std::string());
+    }
     if (simulation.fluid()) {
         const auto limits = simulation.step_limits();
         const double limit = std::min(limits.acoustic, limits.force);
@@ -113,6 +123,8 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     VtkSeries frames(result.folder);
     SeriesCsv series(result.folder / "series.csv");
     Probes probes(scene.resolved["probes"], result.folder / "probes.csv", scene.dimension);
+    BodySeries body_series(simulation, result.folder,
+                           scene.resolved["probes"]["every"].get<double>());
     Progress progress(simulation.end_time(), output["progress_seconds"].get<double>(),
                       options.quiet);
 
@@ -140,14 +152,17 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     try {
         write_outputs(true);
         probes.sample(simulation, true);
+        body_series.write(simulation, true);
         while (!simulation.finished()) {
             simulation.step();
             write_outputs(false);
             probes.sample(simulation);
+            body_series.write(simulation);
             progress.update(simulation.time(), simulation.steps());
         }
         write_outputs(true);
         probes.sample(simulation, true);
+        body_series.write(simulation, true);
         progress.finish(simulation.time(), simulation.steps());
     } catch (const RunError& e) {
         progress.finish(simulation.time(), simulation.steps());
@@ -176,6 +191,17 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
                                 : 0.0;
     summary["max_density_deviation"] = simulation.max_density_deviation();
     summary["frames"] = frames.frames();
+    for (const auto& b : simulation.bodies()) {
+        summary["bodies"][b.name] = {
+            {"mass", b.state.mass},
+            {"position", {b.state.position[0], b.state.position[1], b.state.position[2]}},
+            {"unconverged_steps", b.unconverged_steps}};
+        if (b.unconverged_steps > 0)
+            log->warn(
+                "body '{}': the integrator did not converge in {} steps (see its iterations "
+                "column)",
+                b.name, b.unconverged_steps);
+    }
     Json phase_seconds = Json::object();
     for (const auto& [phase, seconds] : simulation.clock().seconds())
         phase_seconds[phase] = seconds;

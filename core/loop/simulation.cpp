@@ -2,6 +2,7 @@
 // loaded, allocated and run.
 #include "loop/simulation.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -11,6 +12,8 @@
 #include "fluid/fluid_rates.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/tank.hpp"
+#include "rigid/body_geometry.hpp"
+#include "rigid/rigid_coupling.hpp"
 
 namespace swell {
 
@@ -85,6 +88,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
             add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
         for (std::size_t t = 0; t < s["tanks"].size(); ++t)
             add_tank_points(s["tanks"][t]);
+        for (std::size_t b = 0; b < s["bodies"].size(); ++b)
+            add_body(scene, b);
     }
 
     for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
@@ -102,8 +107,18 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
     if (bc)
         phases_.push_back("boundaries (before forces)");
     if (fluid_) {
-        for (const char* phase :
-             {"neighbour search", "fluid forces", "kick", "continuity", "drift"})
+        phases_.push_back("neighbour search");
+        phases_.push_back("fluid forces");
+        if (!bodies_.empty())
+            phases_.push_back("body loads");
+        for (const auto& b : bodies_)
+            if (b.controller) {
+                phases_.push_back("controllers");
+                break;
+            }
+        if (!bodies_.empty())
+            phases_.push_back("rigid integration");
+        for (const char* phase : {"kick", "continuity", "drift"})
             phases_.push_back(phase);
     }
     if (bc)
@@ -126,6 +141,74 @@ void Simulation::add_points_with_velocity(const std::vector<Eigen::Vector3d>& po
         particles_.set_vector_at(field::velocity, first + k, velocity);
         particles_.set_vector_at(field::velocity_half, first + k, velocity);
     }
+}
+
+void Simulation::add_body(LoadedScene& scene, std::size_t index) {
+    const std::string pointer = "/bodies/" + std::to_string(index);
+    const Json& spec = scene.resolved["bodies"][index];
+    const int dim = particles_.dimension();
+    if (bodies_.empty()) {
+        particles_.declare_scalar(field::body, -1.0);
+        particles_.declare_vector(field::body_offset);
+        particles_.declare_vector(field::rigid_force);
+    }
+    RigidBody body;
+    body.name =
+        spec.contains("name") ? spec["name"].get<std::string>() : "body" + std::to_string(index);
+    body.hold_until = spec["hold_until"].get<double>();
+    body.volume_correction = spec["volume_correction"].get<bool>();
+    body.force_reading =
+        spec["force_reading"] == "literal" ? ForceReading::Literal : ForceReading::Pressure;
+
+    std::vector<Box> boxes;
+    std::vector<Eigen::Vector3d> points;
+    for (std::size_t k = 0; k < spec["boxes"].size(); ++k) {
+        const Json& b = spec["boxes"][k];
+        boxes.push_back(Box{to_vector(b["min"]), to_vector(b["max"])});
+        auto filled = fill_box(boxes.back().min, boxes.back().max, fluid_->spacing, dim);
+        if (filled.empty())
+            scene.source.fail(pointer + "/boxes/" + std::to_string(k),
+                              "expected a box at least one spacing (" +
+                                  Json(fluid_->spacing).dump() +
+                                  ") wide along every axis, found one that holds no point");
+        points.insert(points.end(), filled.begin(), filled.end());
+    }
+    const MassProperties mp = box_mass_properties(boxes, spec["density"].get<double>(), dim);
+    const Json& angles = spec["rotation_degrees"];
+    const double to_radians = M_PI / 180.0;
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(angles[2].get<double>() * to_radians, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(angles[1].get<double>() * to_radians, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(angles[0].get<double>() * to_radians, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
+    body.state.mass = mp.mass;
+    body.state.principal_inertia = mp.principal_inertia;
+    body.state.position = mp.centre;
+    body.state.orientation = turn * mp.principal_axes;
+    body.initial_orientation = mp.principal_axes;  // angles are reported from the unrotated pose
+    body.state.velocity = body.state.velocity_half = to_vector(spec["velocity"]);
+    body.state.angular_velocity = to_vector(spec["angular_velocity"]);
+
+    const std::size_t first = particles_.add_points(points.size(), Kind::Rigid);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const Eigen::Vector3d r = turn * (points[k] - mp.centre);
+        particles_.set_vector_at(field::position, first + k, mp.centre + r);
+        particles_.set_vector_at(field::body_offset, first + k,
+                                 body.state.orientation.transpose() * r);
+        particles_.scalar(field::body)[first + k] = static_cast<double>(index);
+    }
+
+    PluginContext context;
+    context.dimension = dim;
+    context.spacing = fluid_->spacing;
+    context.smoothing_length = fluid_->h;
+    context.rest_density = fluid_->rest_density;
+    body.integrator = create_at<RigidIntegrator>(scene, pointer + "/integrator", context);
+    if (spec.contains("controller"))
+        body.controller = create_at<Controller>(scene, pointer + "/controller", context);
+    bodies_.push_back(std::move(body));
+    // A held body's points are walls at rest; a free one's move with it from the start.
+    move_rigid_points(particles_, bodies_, 0.0);
 }
 
 void Simulation::add_tank_points(const Json& tank) {

@@ -13,6 +13,7 @@
 #include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
 #include "neighbors/cell_list.hpp"
+#include "rigid/rigid_body.hpp"
 #include "scene/scene_loader.hpp"
 #include "swell/boundary_condition.hpp"
 #include "swell/domain.hpp"
@@ -60,6 +61,7 @@ class Simulation {
     const Domain& domain() const { return domain_; }
     const std::optional<FluidModel>& fluid() const { return fluid_; }
     const PhaseClock& clock() const { return clock_; }
+    const std::vector<RigidBody>& bodies() const { return bodies_; }
     // The names of the phases this scene runs, in loop order.
     const std::vector<std::string>& phases() const { return phases_; }
 
@@ -81,6 +83,7 @@ class Simulation {
     void add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
                                   const Eigen::Vector3d& velocity);
     void add_tank_points(const Json& tank);
+    void add_body(LoadedScene& scene, std::size_t index);
     void set_hydrostatic_density(const Eigen::Vector3d& surface);
     void add_box_points(const SceneSource& source, const Json& box, Kind kind,
                         const std::string& pointer);
@@ -89,6 +92,9 @@ class Simulation {
     void apply_boundaries_before_forces();
     void find_neighbours();
     void compute_forces();
+    void compute_body_loads();
+    void update_controllers();
+    void integrate_bodies();
     void kick_velocities();
     void compute_density_rates();
     void drift();
@@ -100,6 +106,7 @@ class Simulation {
     Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
     std::optional<FluidModel> fluid_;
     std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
+    std::vector<RigidBody> bodies_;
     std::vector<std::string> phases_;
     CellList cells_;
     PhaseClock clock_;

@@ -11,6 +11,7 @@
 #include "fluid/fluid_rates.hpp"
 #include "fluid/leapfrog.hpp"
 #include "loop/simulation.hpp"
+#include "rigid/rigid_coupling.hpp"
 
 namespace swell {
 
@@ -36,11 +37,13 @@ class PhaseTimer {
 void Simulation::step() {
     apply_boundaries_before_forces();  // 1. spawn, convert and remove points
     find_neighbours();                 // 2. cell lists over all points
-    compute_forces();                  // 3. pressure from density, accelerations at t
-    // 4-5. rigid bodies and controllers join here (issues 4 and 5).
-    kick_velocities();                     // 6a. u(t - tau/2) -> u(t + tau/2)
-    compute_density_rates();               // 6b. continuity with u(t + tau/2)
-    drift();                               // 6c. positions and densities to t + tau
+    compute_forces();                  // 3. pressure from density, fluid accelerations at t
+    compute_body_loads();              // 4. the fluid's force and torque on each body, weight
+    update_controllers();              // 5. forces at body-fixed points
+    integrate_bodies();                // 6a. bodies to t + tau; their points' half-step velocities
+    kick_velocities();                 // 6b. fluid u(t - tau/2) -> u(t + tau/2)
+    compute_density_rates();           // 6c. continuity with the half-step velocities
+    drift();  // 6d. positions and densities to t + tau; rigid points follow
     apply_boundaries_after_integration();  // wrap periodic axes, freeze ghosts
     time_ += dt_;
     ++step_;
@@ -76,6 +79,74 @@ void Simulation::compute_forces() {
     compute_accelerations(particles_, cells_, fluid_->table, gravity_, fluid_->viscosity);
 }
 
+void Simulation::compute_body_loads() {
+    if (bodies_.empty())
+        return;
+    PhaseTimer timer(clock_, "body loads");
+    compute_fluid_loads(particles_, cells_, fluid_->table, bodies_, gravity_);
+    for (auto& b : bodies_) {
+        b.total_loads = b.fluid_loads;
+        // The weight acts once, at the centre of mass (the literal reading has it in f_i instead).
+        if (b.force_reading == ForceReading::Pressure)
+            b.total_loads.force += b.state.mass * gravity_;
+    }
+}
+
+void Simulation::update_controllers() {
+    bool any = false;
+    for (const auto& b : bodies_)
+        any = any || b.controller;
+    if (!any)
+        return;
+    PhaseTimer timer(clock_, "controllers");
+    for (auto& b : bodies_) {
+        b.point_forces.clear();
+        if (!b.controller || time_ < b.hold_until)
+            continue;  // a held body is not controlled
+        try {
+            b.point_forces = b.controller->update(b.state, time_, dt_);
+        } catch (const std::exception& e) {
+            throw RunError("step " + std::to_string(step_) + ", t = " + Json(time_).dump() +
+                           " s: the controller of body '" + b.name + "' failed: " + e.what());
+        }
+        for (const auto& pf : b.point_forces) {
+            b.total_loads.force += pf.force;
+            b.total_loads.torque += (b.state.orientation * pf.body_point).cross(pf.force);
+        }
+    }
+}
+
+void Simulation::integrate_bodies() {
+    if (bodies_.empty())
+        return;
+    PhaseTimer timer(clock_, "rigid integration");
+    std::vector<Eigen::Matrix3d> orientation(bodies_.size());
+    std::vector<Eigen::Vector3d> position(bodies_.size());
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+        RigidBody& b = bodies_[k];
+        orientation[k] = b.state.orientation;
+        position[k] = b.state.position;
+        if (time_ < b.hold_until)
+            continue;  // held: points stay put with zero velocity
+        try {
+            b.report = b.integrator->step(b.state, b.total_loads, dt_, !b.started);
+        } catch (const std::exception& e) {
+            throw RunError("step " + std::to_string(step_) + ", t = " + Json(time_).dump() +
+                           " s: the integrator of body '" + b.name + "' failed: " + e.what());
+        }
+        b.started = true;
+        if (!b.report.converged)
+            ++b.unconverged_steps;
+        if (!b.state.position.allFinite() || !b.state.orientation.allFinite())
+            throw RunError(
+                "step " + std::to_string(step_) + ", t = " + Json(time_).dump() + " s: body '" +
+                b.name +
+                "' has a non-finite position or orientation; likely cause: the time step " +
+                Json(dt_).dump() + " s is too long for its loads");
+    }
+    set_half_step_velocities(particles_, bodies_, orientation, position, time_);
+}
+
 void Simulation::kick_velocities() {
     if (!fluid_)
         return;
@@ -95,6 +166,8 @@ void Simulation::drift() {
         return;
     PhaseTimer timer(clock_, "integration");
     swell::drift(particles_, dt_);
+    if (!bodies_.empty())
+        move_rigid_points(particles_, bodies_, time_);
 }
 
 void Simulation::apply_boundaries_after_integration() {

@@ -90,6 +90,26 @@ void check_consistency(const SceneSource& source, const Json& scene, int dimensi
                                          "scene has no /fluid");
         }
     }
+    for (std::size_t b = 0; b < scene["bodies"].size(); ++b) {
+        const std::string pointer = "/bodies/" + std::to_string(b);
+        if (!scene.contains("fluid"))
+            source.fail(
+                pointer,
+                "bodies take their point spacing from /fluid/spacing, but the scene has no /fluid");
+        const Json& boxes = scene["bodies"][b]["boxes"];
+        if (boxes.empty())
+            source.fail(pointer + "/boxes", "expected at least one box, found none");
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+            check_box(source, boxes[k], pointer + "/boxes/" + std::to_string(k), dimension);
+        const Json& rotation = scene["bodies"][b]["rotation_degrees"];
+        if (dimension == 2 && (rotation[0].get<double>() != 0 || rotation[1].get<double>() != 0))
+            source.fail(pointer + "/rotation_degrees",
+                        "expected a rotation about z only in 2D, found " + rotation.dump());
+        const Json& spin = scene["bodies"][b]["angular_velocity"];
+        if (dimension == 2 && (spin[0].get<double>() != 0 || spin[1].get<double>() != 0))
+            source.fail(pointer + "/angular_velocity",
+                        "expected a rotation about z only in 2D, found " + spin.dump());
+    }
     const double step = scene["time"]["step"].get<double>(),
                  end = scene["time"]["end"].get<double>();
     if (step > end)

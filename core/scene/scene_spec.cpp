@@ -103,6 +103,54 @@ std::vector<ParameterSpec> make_scene_members() {
             .default_value(Json::array())
             .describe(
                 "boxes walled on every side (but the top, when open) with fixed boundary points"),
+        object_list(
+            "bodies",
+            {
+                string("name").optional().describe("name for its series file; default body<N>"),
+                object_list("boxes", box_members("box, in the scene frame at t = 0; boxes "
+                                                 "must not overlap"))
+                    .describe("the body's shape: a union of boxes filled with points at "
+                              "the fluid spacing"),
+                number("density").greater_than(0).unit_of("kg/m^3").describe(
+                    "the body's density; mass and inertia follow from the boxes"),
+                vector("rotation_degrees")
+                    .with_length(3)
+                    .default_value(0.0)
+                    .describe("initial rotation about the centre of mass: about x, then y, then z "
+                              "(2D: z only)"),
+                vector("velocity")
+                    .default_value(0.0)
+                    .unit_of("m/s")
+                    .describe("initial velocity of the centre of mass"),
+                vector("angular_velocity")
+                    .with_length(3)
+                    .default_value(0.0)
+                    .unit_of("rad/s")
+                    .describe("initial angular velocity (space frame)"),
+                number("hold_until")
+                    .default_value(0.0)
+                    .at_least(0)
+                    .unit_of("s")
+                    .describe("the body is held fixed (its points act as walls) until this time"),
+                plugin("integrator", "rigid_integrator")
+                    .default_value(Json{{"type", "omelyan_leapfrog"}})
+                    .describe("how the body is advanced"),
+                plugin("controller", "controller")
+                    .optional()
+                    .describe("forces at body-fixed points; none when absent"),
+                boolean("volume_correction")
+                    .default_value(true)
+                    .describe(
+                        "scale each point's force by c_V = h^n / V_i (the paper); false: c_V = 1, "
+                        "which keeps action and reaction equal"),
+                choice("force_reading", {"pressure", "literal"})
+                    .default_value("pressure")
+                    .describe("'pressure': f_i from the pressure only and the weight at the "
+                              "centre of mass (method.md); 'literal': the paper's formula "
+                              "as printed, with -m_i c_V b_i and no separate weight"),
+            })
+            .default_value(Json::array())
+            .describe("rigid bodies, moved by the fluid and pushing back on it"),
         plugin_list("boundaries", "boundary")
             .default_value(Json::array())
             .describe("boundary conditions (periodic axes, inflow, outflow, ...)"),

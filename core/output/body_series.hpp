@@ -1,0 +1,29 @@
+// One CSV time series per rigid body: body_<name>.csv in the run folder.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "loop/simulation.hpp"
+
+namespace swell {
+
+class BodySeries {
+  public:
+    // Rows every `every` seconds of simulated time (0: every step).
+    BodySeries(const Simulation& simulation, const std::filesystem::path& folder, double every);
+    // One row per body: time, position, velocity, orientation (quaternion and
+    // x-y-z angles), angular velocity, the fluid's force and torque, the total
+    // force, the integrator's iterations, and the controller's report.
+    void write(const Simulation& simulation, bool force = false);
+
+  private:
+    double every_ = 0, next_ = 0;
+    long long last_step_ = -1;
+    std::vector<std::unique_ptr<std::ofstream>> files_;
+    std::vector<std::vector<std::string>> report_columns_;
+};
+
+}  // namespace swell

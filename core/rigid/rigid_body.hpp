@@ -1,0 +1,45 @@
+// A rigid body of the scene: the points that make it (kind Rigid in the
+// particle store, tagged with the body's index), its state, and the plugins
+// that move it (an integrator, optionally a controller).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swell/controller.hpp"
+#include "swell/rigid_integrator.hpp"
+
+namespace swell {
+
+// How the fluid's force on a rigid point is read from the paper (method.md 2).
+enum class ForceReading {
+    Pressure,  // f_i = -m_i c_V sum_j m_j p_j/rho_j^2 grad W; the weight M g acts at the centre of
+               // mass
+    Literal,  // f_i = -m_i c_V (sum_j m_j p_j/rho_j^2 grad W + b_i), as printed; no separate weight
+};
+
+struct RigidBody {
+    std::string name;
+    RigidBodyState state;
+    Eigen::Matrix3d initial_orientation =
+        Eigen::Matrix3d::Identity();  // R(0), for angles since the start
+    std::unique_ptr<RigidIntegrator> integrator;
+    std::unique_ptr<Controller> controller;  // null: no controller
+    double hold_until = 0;                   // the body stays fixed while t < hold_until
+    bool volume_correction = true;           // c_V = h^n / V_i, else 1
+    ForceReading force_reading = ForceReading::Pressure;
+    bool started = false;  // false until its first free step
+
+    // What acted on it during the last step (for its time series).
+    RigidLoads fluid_loads;                // from the fluid's pressure (and b_i, literal reading)
+    RigidLoads total_loads;                // everything the integrator was given
+    std::vector<PointForce> point_forces;  // from the controller
+    RigidStepReport report;
+    long long unconverged_steps = 0;  // steps whose integrator reported no convergence
+
+    // Whether the body moves at `time` (else its points are walls at rest).
+    bool free_at(double time) const { return time >= hold_until; }
+};
+
+}  // namespace swell

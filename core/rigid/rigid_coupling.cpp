@@ -1,0 +1,125 @@
+#include "rigid/rigid_coupling.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "fluid/fluid_fields.hpp"
+
+namespace swell {
+
+void compute_fluid_loads(ParticleStore& particles, const CellList& cells, const KernelTable& kernel,
+                         std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity) {
+    const int dim = particles.dimension();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const VectorColumns force = particles.vector(field::rigid_force);
+    const double* rho = particles.scalar(field::density);
+    const double* p = particles.scalar(field::pressure);
+    const double* m = particles.scalar(field::mass);
+    const double* body = particles.scalar(field::body);
+    const Kind* kind = particles.kind();
+    const double h_n = std::pow(kernel.h(), dim);
+    double self_w, self_f;
+    kernel.evaluate(0.0, self_w, self_f);
+
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[i] != Kind::Rigid)
+            continue;
+        const RigidBody& b = bodies[static_cast<std::size_t>(body[i])];
+        double gx = 0, gy = 0, gz = 0, number_density = m[i] * self_w;
+        cells.for_each_neighbour(static_cast<std::size_t>(i), x,
+                                 [&](std::uint32_t j, double dx, double dy, double dz, double r) {
+                                     double w, f;
+                                     kernel.evaluate(r, w, f);
+                                     number_density += m[j] * w;
+                                     if (kind[j] != Kind::Fluid && kind[j] != Kind::Ghost)
+                                         return;
+                                     const double s = m[j] * p[j] / (rho[j] * rho[j]) * f;
+                                     gx += s * dx;
+                                     gy += s * dy;
+                                     gz += s * dz;
+                                 });
+        // V_i = m_i / sum_j m_j W_ij, so c_V = h^n / V_i = h^n sum_j m_j W_ij / m_i.
+        const double c_v = b.volume_correction ? h_n * number_density / m[i] : 1.0;
+        const bool literal = b.force_reading == ForceReading::Literal;
+        const double g[3] = {gx, gy, gz};
+        for (int d = 0; d < dim; ++d)
+            force.c[d][i] = -m[i] * c_v * (g[d] + (literal ? gravity[d] : 0.0));
+    }
+
+    for (auto& b : bodies)
+        b.fluid_loads = RigidLoads{};
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[i] != Kind::Rigid)
+            continue;
+        RigidBody& b = bodies[static_cast<std::size_t>(body[i])];
+        Eigen::Vector3d f = Eigen::Vector3d::Zero(), r = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d) {
+            f[d] = force.c[d][i];
+            r[d] = x.c[d][i] - b.state.position[d];
+        }
+        b.fluid_loads.force += f;
+        b.fluid_loads.torque += r.cross(f);
+    }
+}
+
+void set_half_step_velocities(ParticleStore& particles, const std::vector<RigidBody>& bodies,
+                              const std::vector<Eigen::Matrix3d>& orientation_before,
+                              const std::vector<Eigen::Vector3d>& position_before, double time) {
+    const int dim = particles.dimension();
+    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const VectorColumns u = particles.vector(field::velocity_half);
+    const double* body = particles.scalar(field::body);
+    const Kind* kind = particles.kind();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (kind[i] != Kind::Rigid)
+            continue;
+        const std::size_t k = static_cast<std::size_t>(body[i]);
+        const RigidBody& b = bodies[k];
+        if (!b.free_at(time)) {
+            for (int d = 0; d < dim; ++d)
+                u.c[d][i] = 0;
+            continue;
+        }
+        const Eigen::Vector3d omega = orientation_before[k] * b.state.angular_velocity_body_half;
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d)
+            r[d] = x.c[d][i] - position_before[k][d];
+        const Eigen::Vector3d v = b.state.velocity_half + omega.cross(r);
+        for (int d = 0; d < dim; ++d)
+            u.c[d][i] = v[d];
+    }
+}
+
+void move_rigid_points(ParticleStore& particles, const std::vector<RigidBody>& bodies,
+                       double time) {
+    const int dim = particles.dimension();
+    const VectorColumns x = particles.vector(field::position);
+    const VectorColumns u = particles.vector(field::velocity);
+    const ConstVectorColumns offset = std::as_const(particles).vector(field::body_offset);
+    const double* body = particles.scalar(field::body);
+    const Kind* kind = particles.kind();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (kind[i] != Kind::Rigid)
+            continue;
+        const RigidBody& body_i = bodies[static_cast<std::size_t>(body[i])];
+        if (!body_i.free_at(time)) {
+            for (int d = 0; d < dim; ++d)
+                u.c[d][i] = 0;
+            continue;
+        }
+        const RigidBodyState& s = body_i.state;
+        Eigen::Vector3d b = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d)
+            b[d] = offset.c[d][i];
+        const Eigen::Vector3d r = s.orientation * b;
+        const Eigen::Vector3d v = s.velocity + s.angular_velocity.cross(r);
+        for (int d = 0; d < dim; ++d) {
+            x.c[d][i] = s.position[d] + r[d];
+            u.c[d][i] = v[d];
+        }
+    }
+}
+
+}  // namespace swell

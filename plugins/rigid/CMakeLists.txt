@@ -1,0 +1,3 @@
+swell_add_plugin(rigid
+  SOURCES omelyan_leapfrog_integrator.cpp quaternion_runge_kutta_integrator.cpp register_rigid.cpp
+  PROVIDES rigid_integrator:omelyan_leapfrog rigid_integrator:quaternion_rk4)
