@@ -37,8 +37,8 @@ Eigen::Vector3d total_momentum(const swell::Simulation& s) {
 // A box of density ratio 0.5 or 0.3 dropped on still water settles at the
 // Archimedes draft: with the water level raised by the displaced area, its
 // centre of mass rests at level - draft + height/2. Asserted within half a
-// point spacing (0.005 m) over the last second of three, with the heave
-// amplitude of the last second below that of the first.
+// point spacing (the scene's 0.02 m) for the mean over the last second of
+// three, with the heave amplitude of the last second below that of the first.
 class FloatingBox : public ::testing::TestWithParam<double> {};
 
 TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
@@ -74,7 +74,7 @@ TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
         "%.4f found vs %.4f), heave amplitude %.4f m early, %.4f m late\n",
         ratio, mean, expected, level - (mean - height / 2), draft, (early_max - early_min) / 2,
         (late_max - late_min) / 2);
-    EXPECT_NEAR(mean, expected, 0.005);
+    EXPECT_NEAR(mean, expected, 0.5 * scene.resolved["fluid"]["spacing"].get<double>());
     EXPECT_LT(late_max - late_min, early_max - early_min);
 }
 
