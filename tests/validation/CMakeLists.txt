@@ -7,4 +7,4 @@ target_compile_definitions(validation_tests PRIVATE SWELL_SOURCE_DIR="${PROJECT_
 target_link_libraries(validation_tests PRIVATE swell_core GTest::gtest_main)
 add_dependencies(validation_tests kernels eos boundaries rigid)
 gtest_discover_tests(validation_tests TEST_PREFIX validation. PROPERTIES LABELS validation
-  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+  ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
