@@ -5,6 +5,7 @@ add_subdirectory(plugins/broken)
 add_subdirectory(cli)
 add_subdirectory(out_of_tree)
 add_subdirectory(validation)
+add_subdirectory(controllers)
 add_subdirectory(rigid)
 
 # The linearised surfer model (issue 5's tool): mu = mu_actual must give the

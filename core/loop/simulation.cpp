@@ -56,6 +56,7 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
 
     PluginContext context;
     context.dimension = dim;
+    context.gravity = gravity_;
     if (s.contains("fluid")) {
         const Json& f = s["fluid"];
         FluidModel model;
@@ -200,6 +201,7 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index) {
 
     PluginContext context;
     context.dimension = dim;
+    context.gravity = gravity_;
     context.spacing = fluid_->spacing;
     context.smoothing_length = fluid_->h;
     context.rest_density = fluid_->rest_density;

@@ -35,6 +35,18 @@ MassProperties box_mass_properties(const std::vector<Box>& boxes, double density
         const Eigen::Vector3d d = c - mp.centre;
         mp.inertia += own + m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
     }
+    // A body whose inertia is already diagonal in the scene's axes (any box
+    // aligned with them) keeps those axes as its body frame, unsorted, so that
+    // body-fixed coordinates in a scene (a controller's contact points) read
+    // as scene coordinates relative to the centre of mass at t = 0.
+    const double scale = mp.inertia.diagonal().cwiseAbs().maxCoeff();
+    const Eigen::Matrix3d off_diagonal =
+        mp.inertia - Eigen::Matrix3d(mp.inertia.diagonal().asDiagonal());
+    if (off_diagonal.cwiseAbs().maxCoeff() <= 1e-12 * scale) {
+        mp.principal_inertia = mp.inertia.diagonal();
+        mp.principal_axes.setIdentity();
+        return mp;
+    }
     if (dimension == 2) {
         // Only the in-plane block mixes; keep z as the third principal axis.
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(mp.inertia.topLeftCorner<2, 2>());

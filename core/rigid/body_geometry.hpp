@@ -15,8 +15,10 @@ struct Box {
 struct MassProperties {
     double mass = 0;
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();            // about the centre, space frame
-    Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // ascending
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the centre, space frame
+    // The body frame: the scene's axes when the inertia is diagonal in them
+    // (boxes aligned with the axes), else the eigenvectors (ascending moments).
+    Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();
     Eigen::Matrix3d principal_axes =
         Eigen::Matrix3d::Identity();  // columns, a right-handed rotation
 };

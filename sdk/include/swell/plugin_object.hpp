@@ -4,6 +4,8 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "swell/parameters.hpp"
 
 namespace swell {
@@ -25,7 +27,8 @@ struct PluginContext {
     double spacing = 0;           // particle spacing dx [m] (0 when the scene has no fluid)
     double smoothing_length = 0;  // h [m]
     double rest_density = 0;      // rho0 [kg/m^3]
-    std::string pointer;          // where this object is in the scene, e.g. "/fluid/eos"
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // the body force per unit mass [m/s^2]
+    std::string pointer;  // where this object is in the scene, e.g. "/fluid/eos"
 };
 
 }  // namespace swell

@@ -1,0 +1,7 @@
+#include "fixed_force_controller.hpp"
+#include "ode_inclination_controller.hpp"
+
+SWELL_PLUGIN("controllers", "1.0") {
+    registrar.add<swell::plugins::OdeInclinationController>();
+    registrar.add<swell::plugins::FixedForceController>();
+}

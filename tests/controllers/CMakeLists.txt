@@ -1,0 +1,6 @@
+add_executable(controller_tests controller_test.cpp)
+target_include_directories(controller_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
+target_compile_definitions(controller_tests PRIVATE SWELL_TEST_PLUGIN_DIR="${SWELL_PLUGIN_OUTPUT_DIRECTORY}")
+target_link_libraries(controller_tests PRIVATE swell_core GTest::gtest_main)
+add_dependencies(controller_tests controllers)
+gtest_discover_tests(controller_tests TEST_PREFIX controllers.)

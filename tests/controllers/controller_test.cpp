@@ -1,0 +1,145 @@
+// The controllers against the paper's formulas (section 2.3, eqs. 1-4).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "plugin/plugin_registry.hpp"
+#include "scene/scene_validator.hpp"
+#include "swell/controller.hpp"
+
+namespace {
+
+using swell::Json;
+
+struct Made {
+    swell::PluginRegistry registry{{SWELL_TEST_PLUGIN_DIR}};
+    std::unique_ptr<swell::Controller> controller;
+};
+
+// Validates `spec` as a scene would (defaults filled in), then makes the controller.
+std::unique_ptr<Made> make(const Json& spec,
+                           Eigen::Vector3d gravity = Eigen::Vector3d(0, -9.81, 0)) {
+    auto made = std::make_unique<Made>();
+    swell::SceneSource source;
+    source.file = "controller_test";
+    swell::SceneValidator validator(source, made->registry, 3);
+    const Json resolved =
+        validator.value(spec, swell::plugin("controller", "controller"), "/bodies/0/controller");
+    swell::PluginContext context;
+    context.dimension = 3;
+    context.gravity = gravity;
+    made->controller = made->registry.create<swell::Controller>(
+        resolved["type"].get<std::string>(), swell::Parameters(resolved, "/bodies/0/controller"),
+        context);
+    return made;
+}
+
+// The board at height z with velocity v along z, its +z end raised by `tilt` (towards +y).
+swell::RigidBodyState board(double z, double v, double tilt) {
+    swell::RigidBodyState s;
+    s.mass = 0.96;
+    s.position = Eigen::Vector3d(0, -0.04, z);
+    s.velocity = Eigen::Vector3d(0, 0, v);
+    s.orientation = Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    return s;
+}
+
+// d theta / dt at the first step, from the change over a tiny step.
+double theta_rate(const Json& spec, const swell::RigidBodyState& state) {
+    auto made = make(spec);
+    const double dt = 1e-7;
+    const double before = spec["initial_theta"].get<double>();
+    made->controller->update(state, 0, dt);
+    return (made->controller->report().at("theta") - before) / dt;
+}
+
+}  // namespace
+
+TEST(OdeInclination, ObservedInclinationIsPositiveWhenThePlusZEndIsHigher) {
+    auto made = make({{"type", "ode_inclination"}});
+    made->controller->update(board(-0.4, 0, 0.1), 0, 5e-4);
+    EXPECT_NEAR(made->controller->report().at("theta_hat"), 0.1, 1e-14);
+    // The body's +z axis really is higher at its +z end: y of R e_z > 0.
+    EXPECT_GT((board(0, 0, 0.1).orientation * Eigen::Vector3d::UnitZ())[1], 0);
+}
+
+TEST(OdeInclination, SplitsTheWeightAsThePaperSays) {
+    // theta^ = 0, theta = -0.07: T = 0.5 - 10 (0 - min(-0.07, -0.05)) = -0.2 (not clamped).
+    auto made = make({{"type", "ode_inclination"}, {"initial_theta", -0.07}});
+    const auto forces = made->controller->update(board(-0.4, 0, 0), 0, 5e-4);
+    ASSERT_EQ(forces.size(), 2u);
+    const Eigen::Vector3d down(0, -1, 0);  // the default direction is the scene's gravity
+    EXPECT_TRUE(forces[0].force.isApprox(-0.2 * 10 * down, 1e-12));
+    EXPECT_TRUE(forces[1].force.isApprox(1.2 * 10 * down, 1e-12));
+    EXPECT_TRUE(forces[0].body_point.isApprox(Eigen::Vector3d(0, -0.03, -0.4)));
+    EXPECT_TRUE(forces[1].body_point.isApprox(Eigen::Vector3d(0, -0.03, 0.4)));
+    EXPECT_NEAR(made->controller->report().at("T"), -0.2, 1e-12);
+    // theta above the floor: min(theta, -0.05) = -0.05, T = 0.5 - 10 (0.02 + 0.05) = -0.2 as well
+    auto floor = make({{"type", "ode_inclination"}, {"initial_theta", 0.1}});
+    floor->controller->update(board(-0.4, 0, 0.02), 0, 5e-4);
+    EXPECT_NEAR(floor->controller->report().at("T"), 0.5 - 10 * (0.02 + 0.05), 1e-12);
+}
+
+TEST(OdeInclination, ClampKeepsTheShareInZeroOne) {
+    auto made = make({{"type", "ode_inclination"}, {"initial_theta", -0.07}, {"clamp", true}});
+    const auto forces = made->controller->update(board(-0.4, 0, 0), 0, 5e-4);
+    EXPECT_EQ(made->controller->report().at("T"), 0.0);
+    EXPECT_TRUE(forces[0].force.isZero());
+}
+
+TEST(OdeInclination, GainsFromMuPlaceThePaperPoles) {
+    // a = 60/mu, b = 47/mu, c = -12 with mu = 5: a = 12, b = 9.4. Each term alone, by
+    // its rate: the finite-difference error is O(c dt) = 1e-6 relative.
+    const Json base = {{"type", "ode_inclination"},
+                       {"mu", 5.0},
+                       {"target_z", -0.4},
+                       {"target_theta", -0.07},
+                       {"initial_theta", -0.07}};
+    EXPECT_NEAR(theta_rate(base, board(-0.3, 0, 0)) / (12 * 0.1), 1.0, 1e-5);
+    EXPECT_NEAR(theta_rate(base, board(-0.4, 0.1, 0)) / (9.4 * 0.1), 1.0, 1e-5);
+    Json off = base;
+    off["initial_theta"] = 0.03;
+    EXPECT_NEAR(theta_rate(off, board(-0.4, 0, 0)) / (-12 * 0.1), 1.0, 1e-5);
+}
+
+TEST(OdeInclination, GainsFromChosenPoles) {
+    // poles -1, -2, -3 with mu = 2: -(l+1)(l+2)(l+3) = -l^3 - 6 l^2 - 11 l - 6, so c = -6, b =
+    // 11/2, a = 3.
+    const Json base = {{"type", "ode_inclination"},   {"mu", 2.0},
+                       {"poles", {-1.0, -2.0, -3.0}}, {"target_z", -0.4},
+                       {"target_theta", -0.07},       {"initial_theta", -0.07}};
+    EXPECT_NEAR(theta_rate(base, board(-0.3, 0, 0)) / (3 * 0.1), 1.0, 1e-5);
+    EXPECT_NEAR(theta_rate(base, board(-0.4, 0.1, 0)) / (5.5 * 0.1), 1.0, 1e-5);
+}
+
+TEST(OdeInclination, ThetaRelaxesToItsFixedPointForFrozenInputs) {
+    // theta* = theta~ - a (Z - Z~) / c = -0.07 + 12 * 0.1 / 12 = 0.03; the step is exact.
+    auto made = make({{"type", "ode_inclination"}, {"initial_theta", -0.07}});
+    for (int k = 0; k < 20000; ++k)
+        made->controller->update(board(-0.3, 0, 0), k * 5e-4, 5e-4);
+    EXPECT_NEAR(made->controller->report().at("theta"), 0.03, 1e-12);
+}
+
+TEST(OdeInclination, StateRoundTripsThroughSaveAndRestore) {
+    auto a = make({{"type", "ode_inclination"}});
+    auto b = make({{"type", "ode_inclination"}});
+    for (int k = 0; k < 10; ++k)
+        a->controller->update(board(-0.3, 0.2, 0.05), k * 5e-4, 5e-4);
+    b->controller->restore_state(a->controller->save_state());
+    a->controller->update(board(-0.3, 0.2, 0.05), 0.005, 5e-4);
+    b->controller->update(board(-0.3, 0.2, 0.05), 0.005, 5e-4);
+    EXPECT_EQ(a->controller->report().at("theta"), b->controller->report().at("theta"));
+}
+
+TEST(FixedForces, GiveConstantSharesAlongTheChosenDirection) {
+    auto made =
+        make({{"type", "none"}, {"T", 0.3}, {"weight", 20.0}, {"direction", {0.0, 0.0, -2.0}}});
+    const auto forces = made->controller->update(board(0, 0, 0.2), 0, 5e-4);
+    EXPECT_TRUE(forces[0].force.isApprox(Eigen::Vector3d(0, 0, -6), 1e-12));
+    EXPECT_TRUE(forces[1].force.isApprox(Eigen::Vector3d(0, 0, -14), 1e-12));
+}
+
+TEST(FixedForces, RefuseAZeroDirection) {
+    EXPECT_THROW(make({{"type", "none"}}, Eigen::Vector3d::Zero()), swell::InputError);
+}
