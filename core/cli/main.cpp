@@ -9,6 +9,7 @@
 #include "errors.hpp"
 #include "loop/runner.hpp"
 #include "loop/simulation.hpp"
+#include "plugin/closest_match.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_reference.hpp"
@@ -104,7 +105,11 @@ int list_plugins(const std::string& topic) {
         std::vector<std::string> known = registry.known_types("");
         for (const auto& [category, types] : registry.types())
             known.push_back(category);
-        throw swell::InputError("no plugin type or category '" + topic + "'");
+        std::string message =
+            "no plugin type or category '" + topic + "'; known: " + swell::join_names(known);
+        if (auto near = swell::closest_match(topic, known))
+            message += "; did you mean '" + *near + "'?";
+        throw swell::InputError(message);
     }
     if (!any)
         std::cout << "no plugins found\n";

@@ -80,6 +80,8 @@ class Simulation {
 
   private:
     StepContext context();
+    // "step N, t = T s: ", the start of every message about the run's state.
+    std::string where() const;
     void add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
                                   const Eigen::Vector3d& velocity);
     void add_tank_points(const Json& tank);

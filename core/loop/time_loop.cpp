@@ -50,6 +50,10 @@ void Simulation::step() {
     check_health();  // 7. stop on NaN, density out of band, lost points
 }
 
+std::string Simulation::where() const {
+    return "step " + std::to_string(step_) + ", t = " + Json(time_).dump() + " s: ";
+}
+
 void Simulation::apply_boundaries_before_forces() {
     if (boundaries_.empty())
         return;
@@ -66,8 +70,7 @@ void Simulation::find_neighbours() {
     try {
         cells_.build(particles_, domain_, fluid_->table.radius());
     } catch (const std::exception& e) {
-        throw RunError("step " + std::to_string(step_) + ", t = " + std::to_string(time_) +
-                       " s: neighbour search failed: " + e.what());
+        throw RunError(where() + "neighbour search failed: " + e.what());
     }
 }
 
@@ -101,13 +104,12 @@ void Simulation::update_controllers() {
     PhaseTimer timer(clock_, "controllers");
     for (auto& b : bodies_) {
         b.point_forces.clear();
-        if (!b.controller || time_ < b.hold_until)
+        if (!b.controller || !b.free_at(time_))
             continue;  // a held body is not controlled
         try {
             b.point_forces = b.controller->update(b.state, time_, dt_);
         } catch (const std::exception& e) {
-            throw RunError("step " + std::to_string(step_) + ", t = " + Json(time_).dump() +
-                           " s: the controller of body '" + b.name + "' failed: " + e.what());
+            throw RunError(where() + "the controller of body '" + b.name + "' failed: " + e.what());
         }
         for (const auto& pf : b.point_forces) {
             b.total_loads.force += pf.force;
@@ -126,21 +128,19 @@ void Simulation::integrate_bodies() {
         RigidBody& b = bodies_[k];
         orientation[k] = b.state.orientation;
         position[k] = b.state.position;
-        if (time_ < b.hold_until)
+        if (!b.free_at(time_))
             continue;  // held: points stay put with zero velocity
         try {
             b.report = b.integrator->step(b.state, b.total_loads, dt_, !b.started);
         } catch (const std::exception& e) {
-            throw RunError("step " + std::to_string(step_) + ", t = " + Json(time_).dump() +
-                           " s: the integrator of body '" + b.name + "' failed: " + e.what());
+            throw RunError(where() + "the integrator of body '" + b.name + "' failed: " + e.what());
         }
         b.started = true;
         if (!b.report.converged)
             ++b.unconverged_steps;
         if (!b.state.position.allFinite() || !b.state.orientation.allFinite())
             throw RunError(
-                "step " + std::to_string(step_) + ", t = " + Json(time_).dump() + " s: body '" +
-                b.name +
+                where() + "body '" + b.name +
                 "' has a non-finite position or orientation; likely cause: the time step " +
                 Json(dt_).dump() + " s is too long for its loads");
     }

@@ -47,7 +47,6 @@ class CellList {
         }
         return c;
     }
-    friend class CellListTest;
 };
 
 template <class Visit>

@@ -40,6 +40,7 @@ swell_cli_test(unknown_command 2 "unknown command 'frobnicate'" -- frobnicate)
 swell_cli_test(unknown_option 2 "unknown option '--fast'" -- run ${valid} --fast)
 swell_cli_test(no_command 2 "no command given" --)
 swell_cli_test(unknown_plugin_topic 2 "no plugin type or category 'nonesuch'" -- plugins nonesuch)
+swell_cli_test(plugin_topic_typo 2 "no plugin type or category 'tiat'; known: .*tait.*; did you mean 'tait'\\?" -- plugins tiat)
 
 # The stability guard: refused before the run with --strict; a blow-up without it.
 swell_cli_test(strict_refuses_large_step 2 "/time/step 0.005 s exceeds the stability limit .*refused because of --strict"
