@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -64,12 +65,31 @@ double interpolate(const std::vector<std::pair<double, double>>& series, double 
 }
 
 struct FrontComparison {
-    double worst_error = 0;  // largest |Z - Z_data| / Z_data over T in [0.5, 3]
-    double speed = 0;        // dZ/dT of the run over T in [2.5, 3]
-    double data_speed = 0;   // dZ/dT of the data over T in [2.5, 3]
+    double worst_error = 0;          // largest |Z - Z_data| / Z_data over T in [0.5, 3]
+    double origin_shift = 0;         // the experiment's delay in T that fits best (least squares)
+    double worst_shifted_error = 0;  // the largest error once the data's T is moved by that delay
+    double speed = 0;                // dZ/dT of the run over T in [2.5, 3]
+    double data_speed = 0;           // dZ/dT of the data over T in [2.5, 3]
 };
 
-// The dam-break front Z(T) of a run against the data.
+// Relative errors of the run's front against the data over T in [0.5, 3],
+// with the data's time origin moved later by `shift` (the run at T - shift).
+std::vector<double> front_errors(const std::vector<std::pair<double, double>>& front,
+                                 const std::vector<std::pair<double, double>>& data, double shift) {
+    std::vector<double> errors;
+    for (const auto& [t, z] : data)
+        if (t >= 0.5 && t <= 3.0)
+            errors.push_back((interpolate(front, t - shift) - z) / z);
+    return errors;
+}
+
+// The dam-break front Z(T) of a run against the data: as it stands, and with
+// the one time shift that fits best. The experiment's clock did not start
+// where an instantaneous release does (freeing a real column takes time, and
+// the first frame's instant is not the release's), so its curve lags the
+// model's by a delay;
+// the shift is searched in [0, 0.5] (a delay, never a lead) and must come out
+// small for the comparison to mean anything (the tests bound it).
 FrontComparison compare_front(swell::LoadedScene scene, double a) {
     swell::Simulation simulation(scene);
     const double time_scale = std::sqrt(2 * 9.81 / a);
@@ -80,13 +100,29 @@ FrontComparison compare_front(swell::LoadedScene scene, double a) {
     });
     FrontComparison c;
     const auto data = surge_front_data();
+    double best_squares = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 500; ++k) {
+        double squares = 0;
+        for (const auto& [t, z] : data)
+            if (t >= 0.5 && t <= 3.0)
+                squares += std::pow(interpolate(front, t - 0.001 * k) - z, 2);
+        if (squares < best_squares) {
+            best_squares = squares;
+            c.origin_shift = 0.001 * k;
+        }
+    }
+    const std::vector<double> raw = front_errors(front, data, 0);
+    const std::vector<double> shifted = front_errors(front, data, c.origin_shift);
+    std::size_t k = 0;
     for (const auto& [t, z] : data) {
         if (t < 0.5 || t > 3.0)
             continue;
-        const double error = std::abs(interpolate(front, t) - z) / z;
-        c.worst_error = std::max(c.worst_error, error);
-        std::printf("  T = %.2f  Z data %.2f  swell %.3f  error %+.1f%%\n", t, z,
-                    interpolate(front, t), 100 * (interpolate(front, t) - z) / z);
+        c.worst_error = std::max(c.worst_error, std::abs(raw[k]));
+        c.worst_shifted_error = std::max(c.worst_shifted_error, std::abs(shifted[k]));
+        std::printf(
+            "  T = %.2f  Z data %.2f  swell %.3f  error %+.1f%%  shifted by %.3f: %+.1f%%\n", t, z,
+            interpolate(front, t), 100 * raw[k], c.origin_shift, 100 * shifted[k]);
+        ++k;
     }
     c.speed = (interpolate(front, 3.0) - interpolate(front, 2.5)) / 0.5;
     c.data_speed = (interpolate(data, 3.0) - interpolate(data, 2.5)) / 0.5;
@@ -187,14 +223,21 @@ TEST(Conservation, MomentumInAPeriodicBox) {
     EXPECT_LT(worst, 1e-10 * scale);
 }
 
-// The Martin & Moyce surge front. The converged inviscid front (a/25 and a/50
-// agree within 2%) runs 15-18% ahead of the data for T in [0.8, 2] and within
-// 10% from T = 2.5: the experiment lags early (the gate's opening, the floor's
-// friction), which an inviscid model on a free-slip floor has not. So the
-// tests hold the front within 20% of the data over T in [0.5, 3], and its
-// speed over T in [2.5, 3] within 10% of the measured speed (docs/decisions.md).
+// The Martin & Moyce surge front. As it stands, the converged inviscid front
+// (a/25 and a/50 agree within 2%) runs up to 17-18% ahead of the data near
+// T = 1.2 and 8-10% ahead at T = 3, at the measured speed: the whole curve is
+// the data's moved earlier by one delay. Moving the data's time origin by the
+// best-fitting delay (T 0.22 at a/25, 0.25 at a/50: 12-14 ms in the
+// experiment, about the time it takes to free the column) puts every point
+// within 4%. The tests hold the shifted front within the 10% (15% for
+// the coarse 3D scene), the delay in [0.1, 0.4] (a longer one would be a fit,
+// not a release), the unshifted front within 20%, and the late speed within
+// 10% (15% in 3D) of the measured speed (docs/decisions.md).
 TEST(DamBreak, Front2dFollowsMartinMoyce) {
     const FrontComparison c = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
+    EXPECT_LT(c.worst_shifted_error, 0.10);
+    EXPECT_GE(c.origin_shift, 0.1);
+    EXPECT_LE(c.origin_shift, 0.4);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
 }
@@ -203,6 +246,9 @@ TEST(DamBreak, Front2dFollowsMartinMoyce) {
 TEST(DamBreak, Front3dCoarseFollowsMartinMoyce) {
     const FrontComparison c =
         compare_front(load("dam_break/dam_break_3d.json", {"/time/end=0.215"}), 0.1);
+    EXPECT_LT(c.worst_shifted_error, 0.15);
+    EXPECT_GE(c.origin_shift, 0.1);
+    EXPECT_LE(c.origin_shift, 0.4);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.15);
 }
