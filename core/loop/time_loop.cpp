@@ -125,7 +125,7 @@ void Simulation::find_neighbours() {
         cells_.build(particles_, domain_, fluid_->table.radius());
         if (sort_every_ > 0 && step_ % sort_every_ == 0) {
             particles_.permute(cells_.cell_order());
-            cells_.build(particles_, domain_, fluid_->table.radius());
+            cells_.follow_cell_order();
         }
     } catch (const std::exception& e) {
         throw RunError(where() + "neighbour search failed: " + e.what());

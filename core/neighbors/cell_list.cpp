@@ -53,9 +53,12 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
         } else {
             lo = std::numeric_limits<double>::max();
             hi = std::numeric_limits<double>::lowest();
-            for (std::size_t i = 0; i < n; ++i) {
-                lo = std::min(lo, x.c[d][i]);
-                hi = std::max(hi, x.c[d][i]);
+            const double* xd = x.c[d];
+            const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for reduction(min : lo) reduction(max : hi)
+            for (std::ptrdiff_t i = 0; i < count; ++i) {
+                lo = std::min(lo, xd[i]);
+                hi = std::max(hi, xd[i]);
             }
             if (n == 0)
                 lo = hi = 0;
@@ -74,29 +77,33 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
     // The search works on positions wrapped into the period (a point may sit
     // a little outside it until the periodic boundary moves it, or exactly on
     // the upper face), so that a point's cell and its coordinates agree.
-    for (int d = 0; d < 3; ++d) {
+    // Everything but the counting sort's two passes runs in parallel; the
+    // sort is serial (one increment and one write per point) and keeps the
+    // points of a cell in the store's order, so the result does not depend
+    // on the number of threads.
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+    for (int d = 0; d < 3; ++d)
         wrapped_[d].resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
+    cell_of_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        int c[3] = {0, 0, 0};
+        for (int d = 0; d < 3; ++d) {
             double v = d < dimension_ ? x.c[d][i] : 0.0;
             if (periodic_[d])
                 v -= period_[d] * std::floor((v - origin_[d]) / period_[d]);
-            wrapped_[d][i] = v;
+            wrapped_[d][static_cast<std::size_t>(i)] = v;
+            if (d < dimension_) {
+                const int k = static_cast<int>(std::floor((v - origin_[d]) * inverse_edge_[d]));
+                c[d] = k < 0 ? 0 : (k >= cells_[d] ? cells_[d] - 1 : k);
+            }
         }
-    }
-    cell_of_.resize(n);
-    cell_start_.assign(total + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        int c[3] = {0, 0, 0};
-        for (int d = 0; d < dimension_; ++d) {
-            const int k =
-                static_cast<int>(std::floor((wrapped_[d][i] - origin_[d]) * inverse_edge_[d]));
-            c[d] = k < 0 ? 0 : (k >= cells_[d] ? cells_[d] - 1 : k);
-        }
-        const std::uint32_t cell = static_cast<std::uint32_t>(
+        cell_of_[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(
             (static_cast<std::size_t>(c[2]) * cells_[1] + c[1]) * cells_[0] + c[0]);
-        cell_of_[i] = cell;
-        ++cell_start_[cell + 1];
     }
+    cell_start_.assign(total + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        ++cell_start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c < total; ++c)
         cell_start_[c + 1] += cell_start_[c];
     sorted_.resize(n);
@@ -104,13 +111,36 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
     for (std::size_t i = 0; i < n; ++i)
         sorted_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     rank_.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-        rank_[sorted_[k]] = static_cast<std::uint32_t>(k);
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < 3; ++d)
         sorted_position_[d].resize(n);
-        for (std::size_t k = 0; k < n; ++k)
-            sorted_position_[d][k] = wrapped_[d][sorted_[k]];
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        const std::uint32_t i = sorted_[static_cast<std::size_t>(k)];
+        rank_[i] = static_cast<std::uint32_t>(k);
+        for (int d = 0; d < 3; ++d)
+            sorted_position_[d][static_cast<std::size_t>(k)] = wrapped_[d][i];
     }
+}
+
+// The store has just been put into cell_order(): point k of the new order is
+// the one that sat at sorted_[k]. The bins are unchanged; only the numbering
+// follows, exactly as a fresh build() would find it (a cell's points keep
+// their order), at a fraction of its cost.
+void CellList::follow_cell_order() {
+    const std::size_t n = sorted_.size();
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+    fill_.resize(n);  // scratch: the old cell numbers, in the new order
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k)
+        fill_[static_cast<std::size_t>(k)] = cell_of_[sorted_[static_cast<std::size_t>(k)]];
+    std::swap(fill_, cell_of_);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < count; ++k) {
+        sorted_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(k);
+        rank_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(k);
+    }
+    for (int d = 0; d < 3; ++d)
+        wrapped_[d] = sorted_position_[d];
 }
 
 int CellList::runs_around(std::size_t i, Run* runs) const {

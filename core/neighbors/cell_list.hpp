@@ -51,6 +51,10 @@ class CellList {
     // follow space (ParticleStore::permute), so neighbours sit close in memory.
     const std::vector<std::uint32_t>& cell_order() const { return sorted_; }
 
+    // Renumbers the bins after the store was permuted into cell_order(): the
+    // same state a build() of the permuted store gives, without binning again.
+    void follow_cell_order();
+
     MinimumImage image() const {
         MinimumImage m;
         for (int d = 0; d < 3; ++d) {

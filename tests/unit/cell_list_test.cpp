@@ -312,3 +312,34 @@ TEST(CellList, EmptyStoreBuilds) {
     EXPECT_NO_THROW(cells.build(store, box(3), 0.1));
     EXPECT_EQ(cells.cell_count(), 1u);  // one cell per non-periodic axis when there are no points
 }
+
+// After the store is put into cell order, follow_cell_order() must leave the
+// cell list exactly as a fresh build of the permuted store would: the same
+// neighbours of every point, in the same order (the pair sums' order, hence
+// their rounding, depends on it), across a periodic face too.
+TEST(CellList, FollowingTheCellOrderEqualsRebuilding) {
+    for (const int dimension : {2, 3}) {
+        SCOPED_TRACE(dimension);
+        Domain domain = box(dimension);
+        domain.periodic[0] = true;
+        ParticleStore followed = random_points(domain, 700, 4242);
+        CellList cells;
+        cells.build(followed, domain, 0.15);
+        followed.permute(cells.cell_order());
+        cells.follow_cell_order();
+        CellList rebuilt;
+        rebuilt.build(followed, domain, 0.15);
+        std::vector<std::uint32_t> a, b;
+        std::size_t pairs = 0;
+        for (std::size_t i = 0; i < followed.size(); ++i) {
+            a.clear();
+            b.clear();
+            cells.append_neighbours(i, a);
+            rebuilt.append_neighbours(i, b);
+            ASSERT_EQ(a, b) << "point " << i;
+            pairs += a.size();
+        }
+        EXPECT_GT(pairs, followed.size());  // the points do have neighbours
+        EXPECT_EQ(cells.cell_order(), rebuilt.cell_order());
+    }
+}
