@@ -23,6 +23,8 @@ add_library(swell_core SHARED
   rigid/body_geometry.cpp
   rigid/rigid_coupling.cpp
   loop/time_loop.cpp
+  loop/interruption.cpp
+  loop/run_folder.cpp
   loop/runner.cpp
   loop/simulation_checkpoint.cpp
   loop/bench.cpp
@@ -30,6 +32,7 @@ add_library(swell_core SHARED
   output/atomic_file.cpp
   output/body_series.cpp
   output/probes.cpp
+  output/series_file.cpp
   output/progress.cpp
   output/vtk_writer.cpp)
 add_library(swell::core ALIAS swell_core)

@@ -23,7 +23,7 @@ namespace exit_code {
 constexpr int ok = 0;
 constexpr int run_failed = 1;
 constexpr int bad_input = 2;
-constexpr int interrupted = 3;  // reserved for SIGINT/SIGTERM with a checkpoint written
+constexpr int interrupted = 3;  // SIGINT/SIGTERM: stopped cleanly, a rolling checkpoint written
 }  // namespace exit_code
 
 }  // namespace swell

@@ -57,7 +57,7 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointCo
     for (const auto& [name, bytes] : contents.blobs)
         out += bytes;
     append<std::uint64_t>(out, fnv1a(out.data(), out.size()));
-    write_file_atomically(file, out);
+    write_file_atomically(file, out, Sync::to_disk);  // a resume point
 }
 
 CheckpointContents parse_checkpoint(const std::string& in, const std::string& name) {

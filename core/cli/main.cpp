@@ -1,5 +1,6 @@
 // The `swell` command line. Exit codes: 0 ok, 1 the run failed, 2 bad input
-// (scene, command line or a plugin the scene needs). See `swell --help`.
+// (scene, command line or a plugin the scene needs), 3 interrupted by SIGINT
+// or SIGTERM with a checkpoint written. See `swell --help`.
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -8,6 +9,8 @@
 
 #include "errors.hpp"
 #include "loop/bench.hpp"
+#include "loop/interruption.hpp"
+#include "loop/run_folder.hpp"
 #include "loop/runner.hpp"
 #include "loop/simulation.hpp"
 #include "plugin/closest_match.hpp"
@@ -26,6 +29,11 @@ commands:
         scene, log.txt, series.csv, summary.json, ParaView frames and
         final.checkpoint; --from continues from a checkpoint's state with this
         scene's models and end time (e.g. a sweep from one relaxed state)
+  run --resume DIR [--strict] [--quiet]
+        continue the interrupted run in DIR from its newest rolling checkpoint
+        with the scene it saved (DIR/scene.resolved.json); its series files
+        are cut back to the checkpoint and appended to, so they end up as an
+        uninterrupted run's
   bench SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--json]
         time N steps (default 50, after 5 unmeasured) without output: points,
         particle-steps and neighbour interactions per second, the share of
@@ -46,11 +54,16 @@ options:
 plugins are searched in the scene's "plugin_paths", then SWELL_PLUGIN_PATH
 (colon-separated folders), then the installed plugin folder.
 
-exit codes: 0 ok, 1 run failed, 2 bad input (scene, command line, plugin)
+SIGINT (Ctrl-C) or SIGTERM during run: the step in progress is
+finished, a rolling checkpoint written, the series closed and summary.json
+marked "interrupted"; exit code 3. A second signal kills at once.
+
+exit codes: 0 ok, 1 run failed, 2 bad input (scene, command line, plugin),
+3 interrupted (resume with 'swell run --resume DIR')
 )";
 
 struct Arguments {
-    std::string command, scene, out, topic, from;
+    std::string command, scene, out, topic, from, resume;
     std::vector<swell::SetOverride> overrides;
     bool strict = false, quiet = false, print = false, json = false;
     long long steps = 50, warmup = 5;
@@ -92,6 +105,8 @@ Arguments parse(int argc, char** argv) {
             a.out = value("--out");
         else if (arg == "--from")
             a.from = value("--from");
+        else if (arg == "--resume" && a.command == "run")
+            a.resume = value("--resume");
         else if (arg == "--strict")
             a.strict = true;
         else if (arg == "--quiet")
@@ -113,6 +128,19 @@ Arguments parse(int argc, char** argv) {
             a.scene = arg;
         else
             throw swell::InputError("unexpected argument '" + arg + "' for '" + a.command + "'");
+    }
+    if (!a.resume.empty()) {
+        // The folder has the scene and the state; anything else would contradict them.
+        if (!a.scene.empty())
+            throw swell::InputError(
+                "'swell run --resume DIR' takes the scene from DIR; found a "
+                "scene file '" +
+                a.scene + "' too");
+        if (!a.overrides.empty() || !a.from.empty() || !a.out.empty())
+            throw swell::InputError(
+                "'swell run --resume DIR' takes the scene, the state and the "
+                "folder from DIR; --set, --from and --out do not go with it");
+        return a;
     }
     if ((a.command == "run" || a.command == "validate" || a.command == "bench") && a.scene.empty())
         throw swell::InputError("'swell " + a.command + "' needs a scene file");
@@ -159,15 +187,24 @@ int run(int argc, char** argv) {
         return swell::exit_code::ok;
     }
     Arguments a = parse(argc, argv);
+    if (a.command == "run")
+        swell::install_interrupt_handlers();  // before anything takes long
     if (a.command == "run") {
-        swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
         swell::RunOptions options;
-        options.out = a.out;
         options.strict = a.strict;
         options.quiet = a.quiet;
-        options.from = a.from;
-        swell::run_scene(scene, options);
-        return swell::exit_code::ok;
+        std::string scene_file = a.scene;
+        if (!a.resume.empty()) {
+            scene_file = swell::run_folder::resumable_scene(a.resume).string();
+            options.out = a.resume;
+            options.resume = true;
+        } else {
+            options.out = a.out;
+            options.from = a.from;
+        }
+        swell::LoadedScene scene = swell::load_scene(scene_file, a.overrides);
+        const swell::RunResult result = swell::run_scene(scene, options);
+        return result.interrupted_by != 0 ? swell::exit_code::interrupted : swell::exit_code::ok;
     }
     if (a.command == "bench") {
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);

@@ -8,14 +8,19 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "errors.hpp"
+#include "loop/interruption.hpp"
+#include "loop/run_folder.hpp"
 #include "loop/simulation.hpp"
 #include "output/atomic_file.hpp"
 #include "output/body_series.hpp"
 #include "output/probes.hpp"
 #include "output/progress.hpp"
+#include "output/sample_schedule.hpp"
+#include "output/series_file.hpp"
 #include "output/vtk_writer.hpp"
 #include "swell/version.hpp"
 
@@ -25,12 +30,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file) {
+// A resumed run appends to the log of the run it continues.
+std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file, bool append) {
     auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
     console->set_pattern("%^%l%$: %v");
     console->set_level(spdlog::level::info);
-    auto file =
-        std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(), /*truncate=*/true);
+    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(),
+                                                                    /*truncate=*/!append);
     file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] %l: %v");
     auto logger = std::make_shared<spdlog::logger>("run", spdlog::sinks_init_list{console, file});
     logger->set_level(spdlog::level::info);
@@ -40,27 +46,40 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file) {
 
 class SeriesCsv {
   public:
-    explicit SeriesCsv(const fs::path& file) : out_(file) {
+    SeriesCsv(const fs::path& file, const std::optional<SeriesLengths>& resume)
         // The last four columns are running sums of the boundaries' point balance.
-        out_ << "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
-                "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
-                "points_"
-                "out,ghosts_removed\n";
-    }
+        : out_(file,
+               "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
+               "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
+               "points_out,ghosts_removed",
+               resume) {}
     void write(const Simulation& s) {
         const auto& p = s.particles();
         const PointLedger& l = s.point_ledger();
-        out_ << s.time() << ',' << s.steps() << ',' << p.count(Kind::Fluid) << ','
-             << p.count(Kind::Wall) << ',' << p.count(Kind::Ghost) << ',' << p.count(Kind::Rigid)
-             << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
-             << s.max_density_deviation() << ',' << s.mean_density_deviation() << ',' << l.spawned
-             << ',' << l.to_fluid << ',' << l.to_ghost << ',' << l.removed << '\n';
-        out_.flush();
+        std::ostringstream row;
+        row << s.time() << ',' << s.steps() << ',' << p.count(Kind::Fluid) << ','
+            << p.count(Kind::Wall) << ',' << p.count(Kind::Ghost) << ',' << p.count(Kind::Rigid)
+            << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
+            << s.max_density_deviation() << ',' << s.mean_density_deviation() << ',' << l.spawned
+            << ',' << l.to_fluid << ',' << l.to_ghost << ',' << l.removed;
+        out_.write_row(row.str());
     }
+    void record(SeriesLengths& lengths) const { out_.record(lengths); }
 
   private:
-    std::ofstream out_;
+    SeriesFile out_;
 };
+
+Json to_json(const PointLedger& l) {
+    return {{"spawned", l.spawned},
+            {"to_fluid", l.to_fluid},
+            {"to_ghost", l.to_ghost},
+            {"removed", l.removed}};
+}
+
+PointLedger ledger_from(const Json& j) {
+    return PointLedger{j.at("spawned"), j.at("to_fluid"), j.at("to_ghost"), j.at("removed")};
+}
 
 }  // namespace
 
@@ -74,15 +93,50 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         throw InputError("cannot create run folder " + result.folder.string() + ": " +
                          ec.message());
 
+    // A new run into a folder that held another: the old summary and rolling
+    // checkpoints would say that this run finished, or be resumed in its place.
+    if (!options.resume) {
+        fs::remove(result.folder / run_folder::summary, ec);
+        run_folder::remove_rolling_checkpoints(result.folder);
+        run_folder::remove_unfinished_writes(result.folder);
+    }
     // What the run used, before anything else can fail: a figure from this
     // folder can always be reproduced with `swell run scene.resolved.json`.
-    write_file_atomically(result.folder / "scene.resolved.json", scene.resolved.dump(2) + "\n");
-    auto log = make_logger(result.folder / "log.txt");
-    log->info("swell {} running scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING, name,
-              scene.source.file, result.folder.string());
+    // A resumed run was loaded from that file and leaves it as it is.
+    if (!options.resume)
+        write_file_atomically(result.folder / run_folder::resolved_scene,
+                              scene.resolved.dump(2) + "\n", Sync::to_disk);
+    auto log = make_logger(result.folder / run_folder::log, options.resume);
+    log->info("swell {} {} scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING,
+              options.resume ? "resuming" : "running", name, scene.source.file,
+              result.folder.string());
 
     Simulation simulation(scene);
-    if (!options.from.empty()) {
+    // A resumed run's record of its outputs at the checkpoint (rolling checkpoints carry one).
+    Json record;
+    std::optional<SeriesLengths> resume_lengths;
+    fs::path resumed_from;
+    if (options.resume) {
+        run_folder::ResumePoint point = run_folder::newest_resume_point(result.folder);
+        for (const auto& why : point.skipped)
+            log->warn("skipped a rolling checkpoint: {}", why);
+        resumed_from = point.checkpoint.file;
+        simulation.restore_checkpoint(point.contents, resumed_from.string(),
+                                      Simulation::Restored::continued);
+        record = point.contents.header["run"];
+        try {
+            resume_lengths = record.at("series").get<SeriesLengths>();
+        } catch (const std::exception& e) {
+            throw InputError("checkpoint " + resumed_from.string() +
+                             ": expected a run record with the series files' lengths, found " +
+                             record.dump() + " (" + e.what() + ")");
+        }
+        // Whatever the interrupted run did after this checkpoint is done again.
+        run_folder::remove_rolling_checkpoints_after(result.folder, simulation.steps());
+        run_folder::remove_unfinished_writes(result.folder);
+        log->info("resuming from rolling checkpoint {} at step {}, t = {} s", resumed_from.string(),
+                  simulation.steps(), simulation.time());
+    } else if (!options.from.empty()) {
         simulation.restore_checkpoint(read_checkpoint_file(options.from), options.from.string());
         log->info("continuing from checkpoint {} at step {}, t = {} s", options.from.string(),
                   simulation.steps(), simulation.time());
@@ -130,100 +184,200 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     const Json& output = scene.resolved["output"];
     const double frame_every = output["every"].get<double>();
     const bool vtk = output["vtk"].get<bool>();
-    VtkSeries frames(result.folder);
-    SeriesCsv series(result.folder / "series.csv");
-    Probes probes(scene.resolved["probes"], result.folder / "probes.csv", scene.dimension);
-    BodySeries body_series(simulation, result.folder,
-                           scene.resolved["probes"]["every"].get<double>());
-    Progress progress(simulation.time(), simulation.steps(), simulation.end_time(),
-                      output["progress_seconds"].get<double>(), options.quiet);
+    const long long checkpoint_every_steps = output["checkpoint_every_steps"].get<long long>();
+    const double checkpoint_every_seconds = output["checkpoint_every_seconds"].get<double>();
+
+    const std::int64_t step_at_start = simulation.steps();  // of this process: not 0 after --from
+    double point_steps = 0;  // points advanced, summed over this run's steps (the count changes)
+    // Where the run began, for the summary's point balance: here, or for a
+    // resumed run where the run it continues began.
+    std::size_t fluid_at_start = simulation.particles().count(Kind::Fluid);
+    PointLedger ledger_at_start = simulation.point_ledger();  // not zero after --from
+    if (options.resume) {
+        try {
+            fluid_at_start = record.at("start").at("fluid").get<std::size_t>();
+            ledger_at_start = ledger_from(record["start"].at("ledger"));
+        } catch (const std::exception& e) {
+            throw InputError("checkpoint " + resumed_from.string() +
+                             ": expected where the run began in its run record (" + e.what() + ")");
+        }
+    }
 
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    // Frames at t = 0, every `frame_every` of simulated time, and at the end.
-    double next_frame = 0;
-    long long last_written_step = -1;
-    auto write_outputs = [&](bool force) {
-        const bool due = frame_every > 0 && simulation.time() + 1e-9 * frame_every >= next_frame;
-        if (!(force || due) || last_written_step == simulation.steps())
-            return;
-        if (vtk)
-            frames.write_frame(simulation.particles(), simulation.time());
-        series.write(simulation);
-        last_written_step = simulation.steps();
-        if (frame_every > 0)
-            while (next_frame <= simulation.time() + 1e-9 * frame_every)
-                next_frame += frame_every;
-    };
-
-    const std::size_t fluid_at_start = simulation.particles().count(Kind::Fluid);
-    const std::int64_t step_at_start = simulation.steps();  // not 0 after --from
-    double point_steps = 0;  // points advanced, summed over this run's steps (the count changes)
-    const PointLedger ledger_at_start = simulation.point_ledger();  // not zero after --from
-
-    // Checkpoints at the scene's times (the first step that reaches each), and at the end.
-    std::vector<double> checkpoint_times = output["checkpoint_times"].get<std::vector<double>>();
-    std::sort(checkpoint_times.begin(), checkpoint_times.end());
-    std::size_t next_checkpoint = 0;
-    while (next_checkpoint < checkpoint_times.size() &&
-           checkpoint_times[next_checkpoint] < simulation.time() - 1e-9 * simulation.time_step())
-        ++next_checkpoint;
-    auto save_checkpoints = [&] {
-        while (next_checkpoint < checkpoint_times.size() &&
-               simulation.time() >=
-                   checkpoint_times[next_checkpoint] - 1e-9 * simulation.time_step()) {
-            const fs::path file =
-                result.folder /
-                ("checkpoint_t" + Json(checkpoint_times[next_checkpoint]).dump() + ".checkpoint");
-            simulation.write_checkpoint(file, scene.resolved);
-            log->info("checkpoint at step {}, t = {} s: {}", simulation.steps(), simulation.time(),
-                      file.string());
-            ++next_checkpoint;
-        }
-    };
 
     std::string failure;
-    try {
-        save_checkpoints();
-        write_outputs(true);
-        probes.sample(simulation, true);
-        body_series.write(simulation, true);
-        while (!simulation.finished()) {
-            point_steps += static_cast<double>(simulation.particles().size());
-            simulation.step();
-            save_checkpoints();
-            write_outputs(false);
-            probes.sample(simulation);
-            body_series.write(simulation);
-            progress.update(simulation.time(), simulation.steps());
+    int interrupted_by = 0;
+    std::size_t frame_count = 0;
+    fs::path last_rolling;
+    {
+        // The writers live in this block: leaving it closes every series file
+        // before the summary says whether they are complete.
+        VtkSeries frames(result.folder);
+        SeriesCsv series(result.folder / "series.csv", resume_lengths);
+        Probes probes(scene.resolved["probes"], result.folder / "probes.csv", simulation,
+                      resume_lengths);
+        BodySeries body_series(simulation, result.folder,
+                               scene.resolved["probes"]["every"].get<double>(), resume_lengths);
+        Progress progress(simulation.time(), simulation.steps(), simulation.end_time(),
+                          output["progress_seconds"].get<double>(), options.quiet);
+
+        // Frames at t = 0, every `frame_every` of simulated time, and at the end.
+        double next_frame = 0;
+        long long last_written_step = -1;
+        if (options.resume) {
+            // The checkpoint's step was written (or not due) before the checkpoint.
+            try {
+                frames.resume(record.at("frames").get<std::vector<VtkSeries::Entry>>());
+            } catch (const Json::exception& e) {
+                throw InputError("checkpoint " + resumed_from.string() +
+                                 ": expected the list of frames in its run record (" + e.what() +
+                                 ")");
+            }
+            last_written_step = simulation.steps();
+            next_frame = next_sample_time(frame_every, simulation.time(), 1e-9 * frame_every);
         }
-        write_outputs(true);
-        probes.sample(simulation, true);
-        body_series.write(simulation, true);
-        progress.finish(simulation.time(), simulation.steps());
-        if (output["final_checkpoint"].get<bool>())
-            simulation.write_checkpoint(result.folder / "final.checkpoint", scene.resolved);
-    } catch (const RunError& e) {
-        progress.finish(simulation.time(), simulation.steps());
-        failure = e.what();
-        // The command line prints the failure as its last line; the log file keeps it too.
-        log->sinks().front()->set_level(spdlog::level::off);
-        log->error("{}", failure);
-        if (vtk)
-            frames.write_frame(simulation.particles(), simulation.time());  // the state that failed
+        auto write_outputs = [&](bool force) {
+            const bool due =
+                frame_every > 0 && simulation.time() + 1e-9 * frame_every >= next_frame;
+            if (!(force || due) || last_written_step == simulation.steps())
+                return;
+            if (vtk)
+                frames.write_frame(simulation.particles(), simulation.time());
+            series.write(simulation);
+            last_written_step = simulation.steps();
+            if (frame_every > 0)
+                while (next_frame <= simulation.time() + 1e-9 * frame_every)
+                    next_frame += frame_every;
+        };
+
+        // Checkpoints at the scene's times (the first step that reaches each), and at the end.
+        std::vector<double> checkpoint_times =
+            output["checkpoint_times"].get<std::vector<double>>();
+        std::sort(checkpoint_times.begin(), checkpoint_times.end());
+        const double slack = 1e-9 * simulation.time_step();
+        std::size_t next_checkpoint = 0;
+        // After --from, a time the state is at is saved again; a resumed run saved it already.
+        while (next_checkpoint < checkpoint_times.size() &&
+               (options.resume ? checkpoint_times[next_checkpoint] - slack <= simulation.time()
+                               : checkpoint_times[next_checkpoint] < simulation.time() - slack))
+            ++next_checkpoint;
+        auto save_checkpoints = [&] {
+            while (next_checkpoint < checkpoint_times.size() &&
+                   simulation.time() >= checkpoint_times[next_checkpoint] - slack) {
+                const fs::path file =
+                    result.folder /
+                    ("checkpoint_t" + Json(checkpoint_times[next_checkpoint]).dump() +
+                     ".checkpoint");
+                simulation.write_checkpoint(file, scene.resolved);
+                log->info("checkpoint at step {}, t = {} s: {}", simulation.steps(),
+                          simulation.time(), file.string());
+                ++next_checkpoint;
+            }
+        };
+
+        // Rolling checkpoints: the state after this step's outputs, with where
+        // each output stood, so that a resume cuts them back to exactly here.
+        std::int64_t last_rolling_step = simulation.steps();  // nothing new to save yet
+        double last_rolling_seconds = 0;
+        auto write_rolling = [&] {
+            SeriesLengths lengths;
+            series.record(lengths);
+            probes.record(lengths);
+            body_series.record(lengths);
+            const Json run = {
+                {"series", lengths},
+                {"frames", frames.entries()},
+                {"start", {{"fluid", fluid_at_start}, {"ledger", to_json(ledger_at_start)}}}};
+            last_rolling = run_folder::rolling_checkpoint(result.folder, simulation.steps());
+            simulation.write_checkpoint(last_rolling, scene.resolved, run);
+            // Only now that the new one is whole may the older ones go.
+            run_folder::keep_newest_rolling_checkpoints(result.folder, 2);
+            last_rolling_step = simulation.steps();
+            last_rolling_seconds = elapsed();
+        };
+        auto rolling_due = [&] {
+            if (simulation.steps() == last_rolling_step)
+                return false;
+            if (checkpoint_every_steps > 0 && simulation.steps() % checkpoint_every_steps == 0)
+                return true;
+            return checkpoint_every_seconds > 0 &&
+                   elapsed() - last_rolling_seconds >= checkpoint_every_seconds;
+        };
+
+        try {
+            if (!options.resume) {  // a resumed run's first step is the checkpoint's next
+                save_checkpoints();
+                write_outputs(true);
+                probes.sample(simulation, true);
+                body_series.write(simulation, true);
+            }
+            while (!simulation.finished()) {
+                // Asked between steps, so the state stopped at is a whole step's.
+                if ((interrupted_by = interrupt_signal()) != 0)
+                    break;
+                point_steps += static_cast<double>(simulation.particles().size());
+                simulation.step();
+                save_checkpoints();
+                write_outputs(false);
+                probes.sample(simulation);
+                body_series.write(simulation);
+                progress.update(simulation.time(), simulation.steps());
+                // None at the last step: the end's forced rows come after it, and
+                // a run that reached its end is finished (final.checkpoint).
+                if (!simulation.finished() && rolling_due())
+                    write_rolling();
+            }
+            if (interrupted_by != 0) {
+                if (last_rolling_step != simulation.steps() || last_rolling.empty())
+                    write_rolling();
+                progress.finish(simulation.time(), simulation.steps());
+                log->warn(
+                    "interrupted by {} at step {}, t = {} s: state saved in {}; continue with "
+                    "'swell run --resume {}'",
+                    signal_name(interrupted_by), simulation.steps(), simulation.time(),
+                    last_rolling.string(), result.folder.string());
+            } else {
+                write_outputs(true);
+                probes.sample(simulation, true);
+                body_series.write(simulation, true);
+                progress.finish(simulation.time(), simulation.steps());
+                if (output["final_checkpoint"].get<bool>())
+                    simulation.write_checkpoint(result.folder / "final.checkpoint", scene.resolved);
+            }
+        } catch (const RunError& e) {
+            progress.finish(simulation.time(), simulation.steps());
+            failure = e.what();
+            // The command line prints the failure as its last line; the log file keeps it too.
+            log->sinks().front()->set_level(spdlog::level::off);
+            log->error("{}", failure);
+            if (vtk)  // the state that failed
+                frames.write_frame(simulation.particles(), simulation.time());
+        }
+        frame_count = frames.frames();
     }
 
     result.steps = simulation.steps() - step_at_start;
     result.wall_seconds = elapsed();
+    result.interrupted_by = failure.empty() ? interrupted_by : 0;
     Json summary;
     summary["scene"] = name;
-    summary["status"] = failure.empty() ? "finished" : "failed";
+    summary["status"] = !failure.empty() ? "failed" : interrupted_by ? "interrupted" : "finished";
     if (!failure.empty())
         summary["error"] = failure;
+    if (result.interrupted_by != 0) {
+        summary["interrupted_by"] = signal_name(interrupted_by);
+        summary["checkpoint"] = last_rolling.filename().string();
+        result.checkpoint = last_rolling;
+    }
     summary["steps"] = result.steps;
-    if (!options.from.empty()) {  // the state came from there: keep it with the figures
+    if (options.resume) {
+        // The file's name: a finished run removes its rolling checkpoints.
+        summary["resumed_from"] = resumed_from.filename().string();
+        summary["step_at_start"] = step_at_start;
+    } else if (!options.from.empty()) {  // the state came from there: keep it with the figures
         summary["from_checkpoint"] = fs::absolute(options.from).string();
         summary["step_at_start"] = step_at_start;
     }
@@ -239,13 +393,14 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         result.wall_seconds > 0 ? interactions / result.wall_seconds : 0.0;
     summary["neighbours_per_point_step"] = point_steps > 0 ? interactions / point_steps : 0.0;
     summary["max_density_deviation"] = simulation.max_density_deviation();
-    summary["frames"] = frames.frames();
+    summary["frames"] = frame_count;
     for (const RigidBody& b : simulation.bodies()) {
         summary["bodies"][b.name] = {
             {"mass", b.state.mass},
             {"position", {b.state.position[0], b.state.position[1], b.state.position[2]}},
             {"unconverged_steps", b.unconverged_steps}};
-        if (b.tracking_steps > 0) {  // this run's controlled steps (sums start at 0 after --from)
+        // This run's controlled steps: the sums start at 0 after --from, go on after --resume.
+        if (b.tracking_steps > 0) {
             const double mean = b.tracking_error_sum / static_cast<double>(b.tracking_steps);
             summary["bodies"][b.name]["mean_abs_tracking_error"] = mean;
             summary["bodies"][b.name]["controlled_steps"] = b.tracking_steps;
@@ -287,7 +442,11 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     for (const auto& [phase, seconds] : simulation.clock().seconds())
         phase_seconds[phase] = seconds;
     summary["phase_seconds"] = phase_seconds;
-    write_file_atomically(result.folder / "summary.json", summary.dump(2) + "\n");
+    write_file_atomically(result.folder / run_folder::summary, summary.dump(2) + "\n",
+                          Sync::to_disk);
+    // A finished run is not resumed: its end state is final.checkpoint.
+    if (failure.empty() && result.interrupted_by == 0)
+        run_folder::remove_rolling_checkpoints(result.folder);
     log->info("{} steps in {:.2f} s ({:.3g} particle-steps/s); results in {}", result.steps,
               result.wall_seconds, summary["particle_steps_per_second"].get<double>(),
               result.folder.string());

@@ -14,17 +14,26 @@ struct RunOptions {
     bool strict = false;         // refuse a time step over the stability limits
     bool quiet = false;          // no progress lines
     std::filesystem::path from;  // a checkpoint to continue from; empty = start at t = 0
+    // Continue the run in `out` (which must be set) from its newest rolling
+    // checkpoint: the scene must be the folder's scene.resolved.json, the
+    // series files are cut back to the checkpoint and appended to.
+    bool resume = false;
 };
 
 struct RunResult {
     std::filesystem::path folder;
     long long steps = 0;
     double wall_seconds = 0;
+    int interrupted_by = 0;            // SIGINT or SIGTERM when the run stopped early, else 0
+    std::filesystem::path checkpoint;  // then the rolling checkpoint it continues from
 };
 
-// Runs the scene to its end time. Throws InputError before the first step
-// (bad scene or plugin) and RunError after (blow-up, I/O); the log and the
-// summary are written either way.
+// Runs the scene to its end time, or until SIGINT or SIGTERM (see
+// loop/interruption.hpp): then it stops after the step in progress, writes a
+// rolling checkpoint, closes the series and returns with `interrupted_by`
+// set; summary.json says "interrupted". Throws InputError before the first
+// step (bad scene or plugin, a folder that cannot be resumed) and RunError
+// after (blow-up, I/O); the log and the summary are written either way.
 RunResult run_scene(LoadedScene& scene, const RunOptions& options);
 
 }  // namespace swell

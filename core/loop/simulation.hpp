@@ -52,10 +52,18 @@ class Simulation {
     explicit Simulation(LoadedScene& scene);
 
     // Checkpoints (simulation_checkpoint.cpp): the whole state, with the
-    // resolved scene that made it; restoring needs a simulation built from a
-    // compatible scene and throws InputError otherwise.
-    void write_checkpoint(const std::filesystem::path& file, const Json& scene) const;
-    void restore_checkpoint(const CheckpointContents& contents, const std::string& name);
+    // resolved scene that made it and, for a run's rolling checkpoints, the
+    // runner's record of its outputs (`run`, kept in the header as is);
+    // restoring needs a simulation built from a compatible scene and throws
+    // InputError otherwise.
+    void write_checkpoint(const std::filesystem::path& file, const Json& scene,
+                          const Json& run = Json()) const;
+    // What the restored state counts as: `fresh` (--from: a new run from that
+    // state; the bodies' tracking-error sums start at 0) or `continued`
+    // (--resume: the same run goes on, and so do its sums).
+    enum class Restored { fresh, continued };
+    void restore_checkpoint(const CheckpointContents& contents, const std::string& name,
+                            Restored as = Restored::fresh);
 
     // Advances by one time step. Throws RunError when the state blows up.
     void step();

@@ -56,7 +56,8 @@ Eigen::Matrix3d matrix_from(const Json& j) {
 }
 }  // namespace
 
-void Simulation::write_checkpoint(const std::filesystem::path& file, const Json& scene) const {
+void Simulation::write_checkpoint(const std::filesystem::path& file, const Json& scene,
+                                  const Json& run) const {
     CheckpointContents c;
     Json& h = c.header;
     h["swell_version"] = SWELL_SDK_VERSION_STRING;
@@ -105,6 +106,8 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
              {"initial_orientation", to_json(b.initial_orientation)},
              {"started", b.started},
              {"unconverged_steps", b.unconverged_steps},
+             {"tracking_error_sum", b.tracking_error_sum},
+             {"tracking_steps", b.tracking_steps},
              {"integrator", b.integrator->save_state()},
              {"controller", b.controller ? b.controller->save_state() : Json()}});
     }
@@ -112,10 +115,13 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
     for (std::size_t k = 0; k < boundaries_.size(); ++k)
         h["boundaries"].push_back(
             {{"label", boundary_labels_[k]}, {"state", boundaries_[k]->save_state()}});
+    if (!run.is_null())
+        h["run"] = run;
     write_checkpoint_file(file, c);
 }
 
-void Simulation::restore_checkpoint(const CheckpointContents& c, const std::string& name) {
+void Simulation::restore_checkpoint(const CheckpointContents& c, const std::string& name,
+                                    Restored as) {
     const Json& h = c.header;
     auto refuse = [&](const std::string& why) {
         return InputError("checkpoint " + name + " does not fit this scene: " + why);
@@ -206,6 +212,10 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
             b.initial_orientation = matrix_from(j.at("initial_orientation"));
             b.started = j.at("started");
             b.unconverged_steps = j.at("unconverged_steps");
+            if (as == Restored::continued) {
+                b.tracking_error_sum = j.at("tracking_error_sum");
+                b.tracking_steps = j.at("tracking_steps");
+            }
             b.integrator->restore_state(j.at("integrator"));
             // A body still held has a controller that never ran: the scene's
             // controller starts fresh (a sweep over its parameters starts from

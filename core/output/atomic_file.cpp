@@ -1,22 +1,52 @@
 #include "output/atomic_file.hpp"
 
-#include <fstream>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "errors.hpp"
 
 namespace swell {
 
-void write_file_atomically(const std::filesystem::path& file, const std::string& contents) {
+namespace {
+
+// Writes every byte to `fd`, going on after a write cut short by a signal.
+bool write_all(int fd, const char* data, std::size_t size) {
+    while (size > 0) {
+        const ssize_t n = ::write(fd, data, size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return false;
+        data += n;
+        size -= static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& contents,
+                           Sync sync) {
     std::filesystem::path temporary = file;
     temporary += ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw RunError("cannot write " + temporary.string());
-        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-        out.flush();
-        if (!out)
-            throw RunError("writing " + temporary.string() + " failed (disk full?)");
+    // POSIX calls rather than a stream: a stream cannot fsync.
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0)
+        throw RunError("cannot write " + temporary.string() + ": " + std::strerror(errno));
+    const bool written = write_all(fd, contents.data(), contents.size());
+    const int write_errno = errno;
+    // With Sync::to_disk the data is on the disk before the new name points at it.
+    const bool synced = written && (sync == Sync::none || ::fsync(fd) == 0);
+    const int sync_errno = errno;
+    ::close(fd);
+    if (!written || !synced) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw RunError("writing " + temporary.string() + " failed (disk full?): " +
+                       std::strerror(written ? sync_errno : write_errno));
     }
     std::error_code ec;
     std::filesystem::rename(temporary, file, ec);

@@ -3,26 +3,31 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "output/sample_schedule.hpp"
 
 namespace swell {
 
 BodySeries::BodySeries(const Simulation& simulation, const std::filesystem::path& folder,
-                       double every)
+                       double every, const std::optional<SeriesLengths>& resume)
     : every_(every) {
     for (const auto& b : simulation.bodies()) {
-        files_.push_back(std::make_unique<std::ofstream>(folder / (b.name + ".csv")));
-        std::ofstream& out = *files_.back();
-        out.precision(12);
-        out << "time,x,y,z,vx,vy,vz,qw,qx,qy,qz,angle_x,angle_y,angle_z,wx,wy,wz,"
-               "fluid_fx,fluid_fy,fluid_fz,fluid_tx,fluid_ty,fluid_tz,fx,fy,fz,iterations,held";
+        std::string header =
+            "time,x,y,z,vx,vy,vz,qw,qx,qy,qz,angle_x,angle_y,angle_z,wx,wy,wz,"
+            "fluid_fx,fluid_fy,fluid_fz,fluid_tx,fluid_ty,fluid_tz,fx,fy,fz,iterations,held";
         std::vector<std::string> columns;
         if (b.controller)
             for (const auto& [name, value] : b.controller->report())
                 columns.push_back(name);
         for (const auto& c : columns)
-            out << ',' << c;
-        out << '\n';
+            header += ',' + c;
+        files_.push_back(std::make_unique<SeriesFile>(folder / (b.name + ".csv"), header, resume));
         report_columns_.push_back(columns);
+    }
+    if (resume) {
+        last_step_ = simulation.steps();
+        next_ = next_sample_time(every_, simulation.time(), 1e-9 * simulation.time_step());
     }
 }
 
@@ -40,7 +45,8 @@ void BodySeries::write(const Simulation& simulation, bool force) {
     for (std::size_t k = 0; k < bodies.size(); ++k) {
         const RigidBody& b = bodies[k];
         const RigidBodyState& s = b.state;
-        std::ofstream& out = *files_[k];
+        std::ostringstream out;
+        out.precision(12);
         const Eigen::Quaterniond q(s.orientation);
         // Angles [rad] of the rotation from the body's unrotated pose, Q = R R0^T = Rz(c) Ry(b)
         // Rx(a) (x, then y, then z, as in /bodies/N/rotation_degrees), each in (-pi, pi].
@@ -68,9 +74,13 @@ void BodySeries::write(const Simulation& simulation, bool force) {
                 out << ',' << (it == report.end() ? 0.0 : it->second);
             }
         }
-        out << '\n';
-        out.flush();
+        files_[k]->write_row(out.str());
     }
+}
+
+void BodySeries::record(SeriesLengths& lengths) const {
+    for (const auto& f : files_)
+        f->record(lengths);
 }
 
 }  // namespace swell

@@ -2,32 +2,38 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "fluid/fluid_fields.hpp"
+#include "output/sample_schedule.hpp"
 
 namespace swell {
 
-Probes::Probes(const nlohmann::json& spec, const std::filesystem::path& file, int dimension) {
+Probes::Probes(const nlohmann::json& spec, const std::filesystem::path& file,
+               const Simulation& simulation, const std::optional<SeriesLengths>& resume) {
     every_ = spec["every"].get<double>();
     const std::string front = spec["front"].get<std::string>();
     if (front != "none")
         front_axis_ = front[0] - 'x';
     for (const auto& p : spec["pressure"]) {
         Eigen::Vector3d point = Eigen::Vector3d::Zero();
-        for (int d = 0; d < dimension; ++d)
+        for (int d = 0; d < simulation.particles().dimension(); ++d)
             point[d] = p["point"][d].get<double>();
         points_.push_back(point);
     }
     if (!active())
         return;
-    out_.open(file);
-    out_ << "time,step";
+    std::ostringstream header;
+    header << "time,step";
     if (front_axis_ >= 0)
-        out_ << ",front_" << front;
+        header << ",front_" << front;
     for (std::size_t k = 0; k < points_.size(); ++k)
-        out_ << ",pressure_" << k;
-    out_ << "\n";
-    out_.precision(10);
+        header << ",pressure_" << k;
+    out_ = std::make_unique<SeriesFile>(file, header.str(), resume);
+    if (resume) {  // the checkpoint's step was sampled (or not due) before it was written
+        last_step_ = simulation.steps();
+        next_ = next_sample_time(every_, simulation.time(), 1e-9 * simulation.time_step());
+    }
 }
 
 void Probes::sample(const Simulation& simulation, bool force) {
@@ -40,13 +46,19 @@ void Probes::sample(const Simulation& simulation, bool force) {
         while (next_ <= simulation.time() + 1e-9 * simulation.time_step())
             next_ += every_;
     last_step_ = simulation.steps();
-    out_ << simulation.time() << ',' << simulation.steps();
+    std::ostringstream row;
+    row.precision(10);
+    row << simulation.time() << ',' << simulation.steps();
     if (front_axis_ >= 0)
-        out_ << ',' << surge_front(simulation, front_axis_);
+        row << ',' << surge_front(simulation, front_axis_);
     for (const auto& p : points_)
-        out_ << ',' << pressure_at(simulation, p);
-    out_ << '\n';
-    out_.flush();
+        row << ',' << pressure_at(simulation, p);
+    out_->write_row(row.str());
+}
+
+void Probes::record(SeriesLengths& lengths) const {
+    if (out_)
+        out_->record(lengths);
 }
 
 double Probes::surge_front(const Simulation& simulation, int axis) {

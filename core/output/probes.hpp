@@ -3,23 +3,30 @@
 #pragma once
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "loop/simulation.hpp"
+#include "output/series_file.hpp"
 
 namespace swell {
 
 class Probes {
   public:
-    // `spec` is the resolved /probes object. No file is made when it asks for nothing.
-    Probes(const nlohmann::json& spec, const std::filesystem::path& file, int dimension);
+    // `spec` is the resolved /probes object. No file is made when it asks for
+    // nothing. With `resume`, the file is cut back to its recorded length and
+    // sampling continues after the simulation's current step (already sampled).
+    Probes(const nlohmann::json& spec, const std::filesystem::path& file,
+           const Simulation& simulation, const std::optional<SeriesLengths>& resume);
     bool active() const { return front_axis_ >= 0 || !points_.empty(); }
     // Samples when due (and always when force is set).
     void sample(const Simulation& simulation, bool force = false);
+    // Adds the file's length to `lengths` (nothing when there is no file).
+    void record(SeriesLengths& lengths) const;
 
     // The largest coordinate of a fluid point along `axis`, plus half a spacing.
     static double surge_front(const Simulation& simulation, int axis);
@@ -32,7 +39,7 @@ class Probes {
     long long last_step_ = -1;
     int front_axis_ = -1;
     std::vector<Eigen::Vector3d> points_;
-    std::ofstream out_;
+    std::unique_ptr<SeriesFile> out_;  // absent when nothing is asked for
 };
 
 }  // namespace swell

@@ -10,6 +10,12 @@ namespace swell {
 
 namespace {
 
+std::string frame_name(std::size_t index) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frames/frame_%06zu.vtu", index);
+    return name;
+}
+
 class AppendedArrays {
   public:
     template <class T>
@@ -95,11 +101,26 @@ void VtkSeries::write_frame(const ParticleStore& particles, double time) {
     contents += "\n</AppendedData>\n</VTKFile>\n";
 
     std::filesystem::create_directories(folder_ / "frames");
-    char name[64];
-    std::snprintf(name, sizeof name, "frames/frame_%06zu.vtu", entries_.size());
+    const std::string name = frame_name(entries_.size());
     write_file_atomically(folder_ / name, contents);
     entries_.emplace_back(time, name);
+    write_collection();
+}
 
+void VtkSeries::resume(std::vector<Entry> entries) {
+    entries_ = std::move(entries);
+    if (entries_.empty())
+        return;  // the scene writes no frames
+    write_collection();
+    // Frames are numbered from 0 without gaps, so the stale ones follow the last kept.
+    for (std::size_t k = entries_.size();; ++k) {
+        std::error_code ec;
+        if (!std::filesystem::remove(folder_ / frame_name(k), ec))
+            break;
+    }
+}
+
+void VtkSeries::write_collection() const {
     std::ostringstream pvd;
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
     for (const auto& [t, file] : entries_)

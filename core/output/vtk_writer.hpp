@@ -14,15 +14,27 @@ namespace swell {
 
 class VtkSeries {
   public:
+    // A frame's time and its file, relative to the run folder.
+    using Entry = std::pair<double, std::string>;
+
     explicit VtkSeries(std::filesystem::path folder) : folder_(std::move(folder)) {}
     // Writes frames/frame_NNNNNN.vtu with position, every other field, kind and
     // id, and rewrites the .pvd collection.
     void write_frame(const ParticleStore& particles, double time);
     std::size_t frames() const { return entries_.size(); }
+    const std::vector<Entry>& entries() const { return entries_; }
+
+    // A resumed run: the frames written up to its checkpoint. Rewrites the
+    // .pvd with just these and removes the frame files after them (written
+    // by the interrupted run after its checkpoint; the resumed run writes
+    // them again, the same).
+    void resume(std::vector<Entry> entries);
 
   private:
+    void write_collection() const;
+
     std::filesystem::path folder_;
-    std::vector<std::pair<double, std::string>> entries_;
+    std::vector<Entry> entries_;
 };
 
 }  // namespace swell

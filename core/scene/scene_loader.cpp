@@ -236,6 +236,15 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
 
     SceneValidator validator(scene.source, *scene.registry, scene.dimension);
     scene.resolved = validator.object(raw, members, "");
+    // The resolved scene lives in the run folder, away from the scene file:
+    // its plugin folders are the absolute ones found here, so that running it
+    // (or resuming the run) finds the same plugins.
+    if (raw.contains("plugin_paths")) {
+        Json absolute = Json::array();
+        for (std::size_t i = 0; i < scene.resolved["plugin_paths"].size(); ++i)
+            absolute.push_back(fs::absolute(search_path[i]).lexically_normal().string());
+        scene.resolved["plugin_paths"] = absolute;
+    }
     if (!scene.resolved.contains("name"))
         scene.resolved["name"] = fs::path(file).stem().string();
     check_consistency(scene.source, scene.resolved, scene.dimension);

@@ -195,6 +195,21 @@ std::vector<ParameterSpec> make_scene_members() {
                    boolean("final_checkpoint")
                        .default_value(true)
                        .describe("save the state at the end as final.checkpoint"),
+                   integer("checkpoint_every_steps")
+                       .default_value(0)
+                       .at_least(0)
+                       .describe("save a rolling checkpoint (rolling_STEP.checkpoint) at every "
+                                 "step that is a multiple of this; 0 = off. The two newest are "
+                                 "kept, a finished run removes them; `swell run --resume "
+                                 "FOLDER` continues from the newest. SIGINT or SIGTERM always "
+                                 "writes one"),
+                   number("checkpoint_every_seconds")
+                       .default_value(0.0)
+                       .at_least(0)
+                       .unit_of("s")
+                       .describe("save a rolling checkpoint when this much wall time has passed "
+                                 "since the last one (or the start); 0 = off. Either this or "
+                                 "checkpoint_every_steps may fire"),
                })
             .default_value(Json::object())
             .describe("what the run writes into its folder"),

@@ -110,3 +110,16 @@ swell_cli_test(from_missing_checkpoint 2 "checkpoint no_such.checkpoint: cannot 
                -- run ${valid} --from no_such.checkpoint --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/from_missing)
 swell_cli_test(from_not_a_checkpoint 2 "checkpoint .*valid_small_2d.json: not a swell checkpoint"
                -- run ${valid} --from ${valid} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/from_scene)
+
+# Interruption and resume (issue 7): SIGTERM, then --resume, gives the files of
+# an uninterrupted run byte for byte; so does SIGKILL with the newest
+# checkpoint damaged; --resume refuses what it cannot continue.
+add_test(NAME cli.interrupt_and_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_resume.sh $<TARGET_FILE:swell>
+          ${scenes}/channel_body_2d.json ${CMAKE_CURRENT_BINARY_DIR}/runs/interrupt_resume)
+# One thread: two spinning OpenMP threads on a loaded 2-core machine make the
+# small runs ten times slower, and the test compares bits, not speed.
+set_tests_properties(cli.interrupt_and_resume PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 600)
+swell_cli_test(resume_with_scene 2 "'swell run --resume DIR' takes the scene from DIR; found a scene file" -- run --resume somewhere ${valid})
+swell_cli_test(resume_missing_folder 2 "cannot resume no_such_folder: expected a run folder, found no folder" -- run --resume no_such_folder)
