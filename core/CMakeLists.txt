@@ -34,7 +34,9 @@ add_library(swell_core SHARED
   output/probes.cpp
   output/series_file.cpp
   output/progress.cpp
-  output/vtk_writer.cpp)
+  output/vtk_writer.cpp
+  sweep/sweep_spec.cpp
+  sweep/sweep_runner.cpp)
 add_library(swell::core ALIAS swell_core)
 set_target_properties(swell_core PROPERTIES
   OUTPUT_NAME swell-core

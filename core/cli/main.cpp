@@ -17,6 +17,7 @@
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_reference.hpp"
+#include "sweep/sweep_runner.hpp"
 #include "swell/version.hpp"
 
 namespace {
@@ -34,6 +35,11 @@ commands:
         with the scene it saved (DIR/scene.resolved.json); its series files
         are cut back to the checkpoint and appended to, so they end up as an
         uninterrupted run's
+  sweep SWEEP [--out DIR] [--strict] [--quiet]
+        run each member of a sweep file (a base scene and sets of --set
+        overrides, or a grid of values) in DIR/<member> (default
+        runs/<sweep name>); run again, it skips finished members and resumes
+        an interrupted one
   bench SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--json]
         time N steps (default 50, after 5 unmeasured) without output: points,
         particle-steps and neighbour interactions per second, the share of
@@ -54,12 +60,12 @@ options:
 plugins are searched in the scene's "plugin_paths", then SWELL_PLUGIN_PATH
 (colon-separated folders), then the installed plugin folder.
 
-SIGINT (Ctrl-C) or SIGTERM during run: the step in progress is
+SIGINT (Ctrl-C) or SIGTERM during run or sweep: the step in progress is
 finished, a rolling checkpoint written, the series closed and summary.json
 marked "interrupted"; exit code 3. A second signal kills at once.
 
 exit codes: 0 ok, 1 run failed, 2 bad input (scene, command line, plugin),
-3 interrupted (resume with 'swell run --resume DIR')
+3 interrupted (resume with 'swell run --resume DIR' or the same 'swell sweep')
 )";
 
 struct Arguments {
@@ -123,7 +129,8 @@ Arguments parse(int argc, char** argv) {
             throw swell::InputError("unknown option '" + arg + "'; try 'swell --help'");
         else if (a.command == "plugins" && a.topic.empty())
             a.topic = arg;
-        else if ((a.command == "run" || a.command == "validate" || a.command == "bench") &&
+        else if ((a.command == "run" || a.command == "validate" || a.command == "bench" ||
+                  a.command == "sweep") &&
                  a.scene.empty())
             a.scene = arg;
         else
@@ -142,6 +149,12 @@ Arguments parse(int argc, char** argv) {
                 "folder from DIR; --set, --from and --out do not go with it");
         return a;
     }
+    if (a.command == "sweep" && a.scene.empty())
+        throw swell::InputError("'swell sweep' needs a sweep file");
+    if (a.command == "sweep" && (!a.overrides.empty() || !a.from.empty()))
+        throw swell::InputError(
+            "'swell sweep' takes its overrides from the sweep file; --set and "
+            "--from do not go with it");
     if ((a.command == "run" || a.command == "validate" || a.command == "bench") && a.scene.empty())
         throw swell::InputError("'swell " + a.command + "' needs a scene file");
     return a;
@@ -187,7 +200,7 @@ int run(int argc, char** argv) {
         return swell::exit_code::ok;
     }
     Arguments a = parse(argc, argv);
-    if (a.command == "run")
+    if (a.command == "run" || a.command == "sweep")
         swell::install_interrupt_handlers();  // before anything takes long
     if (a.command == "run") {
         swell::RunOptions options;
@@ -205,6 +218,16 @@ int run(int argc, char** argv) {
         swell::LoadedScene scene = swell::load_scene(scene_file, a.overrides);
         const swell::RunResult result = swell::run_scene(scene, options);
         return result.interrupted_by != 0 ? swell::exit_code::interrupted : swell::exit_code::ok;
+    }
+    if (a.command == "sweep") {
+        swell::SweepOptions options;
+        options.out = a.out;
+        options.strict = a.strict;
+        options.quiet = a.quiet;
+        const swell::SweepResult result = swell::run_sweep(swell::load_sweep(a.scene), options);
+        if (result.interrupted_by != 0)
+            return swell::exit_code::interrupted;
+        return result.failed > 0 ? swell::exit_code::run_failed : swell::exit_code::ok;
     }
     if (a.command == "bench") {
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
@@ -247,7 +270,7 @@ int run(int argc, char** argv) {
         return swell::exit_code::ok;
     }
     throw swell::InputError("unknown command '" + a.command +
-                            "'; commands: run, bench, validate, plugins, schema, docs");
+                            "'; commands: run, sweep, bench, validate, plugins, schema, docs");
 }
 
 }  // namespace

@@ -123,3 +123,35 @@ set_tests_properties(cli.interrupt_and_resume PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 600)
 swell_cli_test(resume_with_scene 2 "'swell run --resume DIR' takes the scene from DIR; found a scene file" -- run --resume somewhere ${valid})
 swell_cli_test(resume_missing_folder 2 "cannot resume no_such_folder: expected a run folder, found no folder" -- run --resume no_such_folder)
+
+# Sweeps: interrupted in the second member, the same command skips the first
+# (its files untouched), resumes the second and runs the third, and every
+# member ends as in an uninterrupted sweep.
+add_test(NAME cli.sweep_interrupt_and_resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:swell>
+          ${scenes}/channel_body_2d.json ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_resume)
+set_tests_properties(cli.sweep_interrupt_and_resume PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 600)
+# A grid of 2 x 2: four members, each finished, in the order of the pointers (the last fastest).
+set(sweeps "${PROJECT_SOURCE_DIR}/tests/sweeps")
+add_test(NAME cli.sweep_grid_runs_every_member
+  COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/runs/grid' && '$<TARGET_FILE:swell>' sweep '${sweeps}/small_grid.json' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/grid' --quiet && cat '${CMAKE_CURRENT_BINARY_DIR}/runs/grid/sweep.json'")
+set_tests_properties(cli.sweep_grid_runs_every_member PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "member_000.*\"/fluid/eos/c\": 20,[ \n]*\"/gravity/1\": -9.81.*finished.*member_001.*\"/fluid/eos/c\": 20,[ \n]*\"/gravity/1\": -5.*finished.*member_002.*\"/fluid/eos/c\": 25.*member_003.*\"/gravity/1\": -5.*finished")
+
+# Broken sweep files: one message each, FILE:LINE:COL: /pointer: what was expected, found.
+swell_cli_test(sweep.missing_file 2 "cannot read sweep no_such_sweep.json: no such file" -- sweep no_such_sweep.json)
+swell_cli_test(sweep.with_set 2 "'swell sweep' takes its overrides from the sweep file" -- sweep ${sweeps}/small_grid.json --set /time/end=1)
+function(swell_sweep_test name pattern)
+  swell_cli_test(sweep.${name} 2 "${pattern}" -- sweep ${sweeps}/broken/${name}.json
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_${name})
+endfunction()
+swell_sweep_test(unknown_key "unknown_key.json:3:3: /memebrs: unknown key 'memebrs'; valid keys: scene, set, members, grid$")
+swell_sweep_test(no_scene "no_scene.json:1:1: /: missing required key 'scene'")
+swell_sweep_test(members_and_grid "members_and_grid.json:1:1: /: expected exactly one of 'members' \\(a list\\) and 'grid' .*found both$")
+swell_sweep_test(not_a_pointer "not_a_pointer.json:4:24: /members/1/set/time~1end: expected a JSON pointer into the scene such as /time/end, found 'time/end'$")
+swell_sweep_test(grid_value_not_a_list "grid_value_not_a_list.json:3:25: /grid/~1time~1end: expected a non-empty list of values, found 0.004$")
+swell_sweep_test(duplicate_name "duplicate_name.json:4:24: /members/1/name: expected each member's name once, found 'a' again$")
+swell_sweep_test(bad_name "bad_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_', '-' and '.', found the string \"../outside\"$")
+swell_sweep_test(member_scene_invalid "member_scene_invalid.json:4:15: /members/1 \\(member 'member_001'\\): --set /time/end: /time/end: expected a number in \\(0, inf\\), found the string \"soon\"")
+swell_sweep_test(not_json "not_json.json:3:45: not valid JSON: syntax error while parsing value")
