@@ -6,6 +6,8 @@ add_library(swell_core SHARED
   sdk/particle_store.cpp
   plugin/closest_match.cpp
   plugin/plugin_registry.cpp
+  plugin/plugin_fault.cpp
+  plugin/finite_outputs.cpp
   scene/json_locator.cpp
   scene/scene_source.cpp
   scene/scene_spec.cpp

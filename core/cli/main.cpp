@@ -227,5 +227,11 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::fprintf(stderr, "swell: internal error: %s\n", e.what());
         return swell::exit_code::run_failed;
+    } catch (...) {
+        // Plugin calls are guarded where they are made; this is the last net,
+        // so that nothing ends the program through std::terminate.
+        std::fprintf(stderr,
+                     "swell: internal error: an exception not derived from std::exception\n");
+        return swell::exit_code::run_failed;
     }
 }

@@ -21,4 +21,11 @@ KernelTable::KernelTable(const Kernel& kernel, double h, int dimension, int inte
     f_[intervals] = 0;
 }
 
+double KernelTable::first_non_finite_q() const {
+    for (int k = 0; k <= intervals_; ++k)
+        if (!std::isfinite(w_[k]) || !std::isfinite(f_[k]))
+            return k * radius_ / intervals_ / h_;
+    return -1;
+}
+
 }  // namespace swell

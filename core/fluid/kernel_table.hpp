@@ -20,6 +20,9 @@ class KernelTable {
 
     double radius() const { return radius_; }  // support radius [m] = support * h
     double h() const { return h_; }
+    // The q = r/h of the first sample that is NaN or infinite (the kernel
+    // returned one), or -1 when every sample is finite.
+    double first_non_finite_q() const;
 
     // W(r) and F(r) = W'(r)/r, so that grad_i W(r_i - r_j) = F * (r_i - r_j).
     void evaluate(double r, double& w, double& f) const {

@@ -13,22 +13,25 @@
 #include "fluid/fluid_rates.hpp"
 #include "geometry/lattice.hpp"
 #include "geometry/tank.hpp"
+#include "plugin/finite_outputs.hpp"
 #include "rigid/body_geometry.hpp"
 #include "rigid/rigid_coupling.hpp"
 
 namespace swell {
 
 namespace {
-// Makes the plugin object the scene describes at `pointer`; a plugin's refusal
-// is reported at that place in the scene.
+// Makes the plugin object the scene describes at `pointer` and says who it
+// is in `origin`; a plugin's refusal is reported at that place in the scene.
 template <class Interface>
 std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& pointer,
-                                     PluginContext context) {
+                                     PluginContext context, PluginOrigin& origin) {
     const Json& value = scene.resolved[Json::json_pointer(pointer)];
+    const std::string type = value["type"].get<std::string>();
     context.pointer = pointer;
     try {
-        return scene.registry->create<Interface>(value["type"].get<std::string>(),
-                                                 Parameters(value, pointer), context);
+        auto object = scene.registry->create<Interface>(type, Parameters(value, pointer), context);
+        origin = scene.registry->origin(Interface::category_name, type, pointer);
+        return object;
     } catch (const InputError& e) {
         scene.source.fail(pointer, e.what());
     }
@@ -70,11 +73,31 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         context.smoothing_length = model.h;
         context.rest_density = model.rest_density;
 
-        model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context);
-        model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context);
-        model.table = KernelTable(*model.kernel, model.h, dim);
-        model.viscosity = {f["artificial_viscosity"].get<double>(), model.eos->sound_speed(),
-                           model.h};
+        model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context, model.kernel_origin);
+        model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context, model.eos_origin);
+        // The kernel is asked for values only here, so a kernel that returns
+        // NaN or an infinity anywhere in its support is caught here, once.
+        const CallSite tabulating = CallSite::setup("tabulating the kernel", &scene.source);
+        const double support =
+            call_plugin(model.kernel_origin, tabulating, [&] { return model.kernel->support(); });
+        if (!std::isfinite(support) || support <= 0)
+            throw_plugin_fault(model.kernel_origin, tabulating, "returned an invalid value",
+                               "support() = " + format_number(support) +
+                                   "; expected a finite number > 0 (in units of h)");
+        model.table = call_plugin(model.kernel_origin, tabulating,
+                                  [&] { return KernelTable(*model.kernel, model.h, dim); });
+        if (const double q = model.table.first_non_finite_q(); q >= 0)
+            throw_plugin_fault(model.kernel_origin, tabulating, "returned a non-finite value",
+                               "a value or derivative that is not finite at q = " +
+                                   format_number(q) + " (q = |r|/h)");
+        const CallSite sound = CallSite::setup("sound speed", &scene.source);
+        model.sound_speed =
+            call_plugin(model.eos_origin, sound, [&] { return model.eos->sound_speed(); });
+        if (!std::isfinite(model.sound_speed) || model.sound_speed <= 0)
+            throw_plugin_fault(model.eos_origin, sound, "returned an invalid value",
+                               "sound_speed() = " + format_number(model.sound_speed) +
+                                   " m/s; expected a finite number > 0");
+        model.viscosity = {f["artificial_viscosity"].get<double>(), model.sound_speed, model.h};
         model.walls_by_continuity = f["wall_density"] == "continuity";
         fluid_ = std::move(model);
 
@@ -98,15 +121,16 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
 
     for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
         const std::string pointer = "/boundaries/" + std::to_string(b);
-        boundaries_.push_back(create_at<BoundaryCondition>(scene, pointer, context));
+        boundary_origins_.emplace_back();
+        boundaries_.push_back(
+            create_at<BoundaryCondition>(scene, pointer, context, boundary_origins_.back()));
         boundary_labels_.push_back(pointer + " (" + s["boundaries"][b]["type"].get<std::string>() +
                                    ")");
-        try {
-            boundaries_.back()->setup(particles_, domain_);
-        } catch (const std::exception& e) {
-            scene.source.fail(pointer, std::string("set-up failed: ") + e.what());
-        }
-        domain_open_ = domain_open_ || boundaries_.back()->opens_domain();
+        BoundaryCondition& condition = *boundaries_.back();
+        const CallSite setup = CallSite::setup("set-up", &scene.source);
+        call_plugin(boundary_origins_.back(), setup, [&] { condition.setup(particles_, domain_); });
+        domain_open_ = domain_open_ || call_plugin(boundary_origins_.back(), setup,
+                                                   [&] { return condition.opens_domain(); });
     }
     // The phases this scene runs, in the order of Simulation::step(); the others return at once.
     const bool bc = !boundaries_.empty();
@@ -134,9 +158,22 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
 
     if (fluid_) {
         if (s["fluid"].contains("hydrostatic_surface"))
-            set_hydrostatic_density(to_vector(s["fluid"]["hydrostatic_surface"]));
-        update_pressure(particles_, *fluid_->eos);
+            set_hydrostatic_density(to_vector(s["fluid"]["hydrostatic_surface"]), scene.source);
+        update_pressure_checked(CallSite::setup("initial pressure", &scene.source));
     }
+}
+
+void Simulation::update_pressure_checked(const CallSite& site) {
+    call_plugin(fluid_->eos_origin, site, [&] { update_pressure(particles_, *fluid_->eos); });
+    const double* p = particles_.scalar(field::pressure);
+    const std::size_t i = first_non_finite(p, particles_.size());
+    if (i == particles_.size())
+        return;
+    throw_plugin_fault(fluid_->eos_origin, site, "returned a non-finite value",
+                       "a pressure of " + format_number(p[i]) + " Pa for the density " +
+                           format_number(particles_.scalar(field::density)[i]) + " kg/m^3 of " +
+                           to_string(particles_.kind()[i]) + " point " +
+                           std::to_string(particles_.id()[i]));
 }
 
 void Simulation::add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
@@ -231,9 +268,11 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
         particles_.scalar(field::body)[first + k] = static_cast<double>(index);
     }
 
-    body.integrator = create_at<RigidIntegrator>(scene, pointer + "/integrator", context);
+    body.integrator =
+        create_at<RigidIntegrator>(scene, pointer + "/integrator", context, body.integrator_origin);
     if (spec.contains("controller"))
-        body.controller = create_at<Controller>(scene, pointer + "/controller", context);
+        body.controller =
+            create_at<Controller>(scene, pointer + "/controller", context, body.controller_origin);
     bodies_.push_back(std::move(body));
     // A held body's points are walls at rest; a free one's move with it from the start.
     move_rigid_points(particles_, bodies_, 0.0);
@@ -253,7 +292,9 @@ void Simulation::add_tank_points(const Json& tank) {
 // positive, so that a tank at rest starts at rest instead of falling into its
 // own compression wave. The density follows from inverting the equation of
 // state by bisection, which works for any monotone plugin.
-void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface) {
+void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface,
+                                         const SceneSource& source) {
+    const CallSite site = CallSite::setup("hydrostatic start", &source);
     const double rho0 = fluid_->rest_density;
     double* rho = particles_.scalar(field::density);
     const Kind* kind = particles_.kind();
@@ -268,7 +309,11 @@ void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface) {
         for (int iteration = 0; iteration < 60; ++iteration) {
             const double mid = 0.5 * (lo + hi);
             double p = 0;
-            fluid_->eos->pressure(&mid, &p, 1);
+            call_plugin(fluid_->eos_origin, site, [&] { fluid_->eos->pressure(&mid, &p, 1); });
+            if (!std::isfinite(p))  // every comparison with NaN is false: it would go unseen
+                throw_plugin_fault(fluid_->eos_origin, site, "returned a non-finite value",
+                                   "a pressure of " + format_number(p) + " Pa for the density " +
+                                       format_number(mid) + " kg/m^3");
             (p < target ? lo : hi) = mid;
         }
         rho[i] = 0.5 * (lo + hi);
@@ -319,7 +364,7 @@ Simulation::StepLimits Simulation::step_limits() const {
         a_max = std::max(a_max, std::sqrt(a2));
     }
     a_max = std::max(a_max, gravity_.norm());
-    const double c = fluid_->eos->sound_speed();
+    const double c = fluid_->sound_speed;
     // The acoustic coefficient follows the stability map (docs/performance.md):
     // the dam break and the surfing scene ran stable up to c tau / h = 1.0
     // (tau (c + |u|) / h about 1.1) and blew up from 1.4, with or without

@@ -15,6 +15,7 @@
 #include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
 #include "neighbors/neighbour_list.hpp"
+#include "plugin/plugin_fault.hpp"
 #include "rigid/rigid_body.hpp"
 #include "scene/scene_loader.hpp"
 #include "swell/boundary_condition.hpp"
@@ -29,8 +30,10 @@ namespace swell {
 struct FluidModel {
     std::unique_ptr<Kernel> kernel;
     std::unique_ptr<EquationOfState> eos;
+    PluginOrigin kernel_origin, eos_origin;  // who they are, for messages about their faults
     KernelTable table;
     double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
+    double sound_speed = 0;           // the eos's, asked once at set-up
     ArtificialViscosity viscosity;    // alpha = 0 unless the scene asks for it
     bool walls_by_continuity = true;  // /fluid/wall_density: "continuity", else "rest" (rho0)
 };
@@ -102,7 +105,12 @@ class Simulation {
                                   const Eigen::Vector3d& velocity);
     void add_tank_points(const Json& tank);
     void add_body(LoadedScene& scene, std::size_t index, const PluginContext& context);
-    void set_hydrostatic_density(const Eigen::Vector3d& surface);
+    void set_hydrostatic_density(const Eigen::Vector3d& surface, const SceneSource& source);
+    // Pressure from density through the eos, which must return a finite
+    // pressure for every point; a fault is reported as the eos's at `site`.
+    void update_pressure_checked(const CallSite& site);
+    // The site of a plugin call in `phase` of the step being run.
+    CallSite site(const char* phase) const { return CallSite::run(phase, step_, time_); }
     void add_box_points(const SceneSource& source, const Json& box, Kind kind,
                         const std::string& pointer);
 
@@ -127,8 +135,9 @@ class Simulation {
     Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
     std::optional<FluidModel> fluid_;
     std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
-    std::vector<std::string> boundary_labels_;  // "/boundaries/1 (inflow)", for messages
-    PointLedger ledger_;                        // the boundaries' running point balance
+    std::vector<std::string> boundary_labels_;  // "/boundaries/1 (inflow)", kept in checkpoints
+    std::vector<PluginOrigin> boundary_origins_;
+    PointLedger ledger_;  // the boundaries' running point balance
     std::vector<RigidBody> bodies_;
     std::vector<std::string> phases_;
     CellList cells_;

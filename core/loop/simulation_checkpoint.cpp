@@ -71,11 +71,16 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
                          {"to_fluid", ledger_.to_fluid},
                          {"to_ghost", ledger_.to_ghost},
                          {"removed", ledger_.removed}};
+    // A plugin's state is its own: whatever it throws is its fault, named as such.
+    const CallSite saving = site("saving a checkpoint");
+    auto state_of = [&](const PluginObject& object, const PluginOrigin& who) {
+        return call_plugin(who, saving, [&] { return object.save_state(); });
+    };
     if (fluid_)
         h["fluid"] = {{"spacing", fluid_->spacing},
                       {"smoothing_length", fluid_->h},
-                      {"kernel", fluid_->kernel->save_state()},
-                      {"eos", fluid_->eos->save_state()}};
+                      {"kernel", state_of(*fluid_->kernel, fluid_->kernel_origin)},
+                      {"eos", state_of(*fluid_->eos, fluid_->eos_origin)}};
 
     std::vector<std::uint8_t> kinds(particles_.size());
     for (std::size_t i = 0; i < kinds.size(); ++i)
@@ -105,13 +110,13 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
              {"initial_orientation", to_json(b.initial_orientation)},
              {"started", b.started},
              {"unconverged_steps", b.unconverged_steps},
-             {"integrator", b.integrator->save_state()},
-             {"controller", b.controller ? b.controller->save_state() : Json()}});
+             {"integrator", state_of(*b.integrator, b.integrator_origin)},
+             {"controller", b.controller ? state_of(*b.controller, b.controller_origin) : Json()}});
     }
     h["boundaries"] = Json::array();
     for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        h["boundaries"].push_back(
-            {{"label", boundary_labels_[k]}, {"state", boundaries_[k]->save_state()}});
+        h["boundaries"].push_back({{"label", boundary_labels_[k]},
+                                   {"state", state_of(*boundaries_[k], boundary_origins_[k])}});
     write_checkpoint_file(file, c);
 }
 
@@ -119,6 +124,12 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
     const Json& h = c.header;
     auto refuse = [&](const std::string& why) {
         return InputError("checkpoint " + name + " does not fit this scene: " + why);
+    };
+    // A plugin that refuses the state it saved is named, with the checkpoint.
+    const std::string restoring_text = "restoring checkpoint " + name;
+    const CallSite restoring = CallSite::setup(restoring_text.c_str());
+    auto restore = [&](PluginObject& object, const PluginOrigin& who, const Json& state) {
+        call_plugin(who, restoring, [&] { object.restore_state(state); });
     };
     try {
         if (h.at("dimension").get<int>() != particles_.dimension())
@@ -188,8 +199,8 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
         const Json& l = h.at("point_ledger");
         ledger_ = PointLedger{l.at("spawned"), l.at("to_fluid"), l.at("to_ghost"), l.at("removed")};
         if (fluid_) {
-            fluid_->kernel->restore_state(h["fluid"].at("kernel"));
-            fluid_->eos->restore_state(h["fluid"].at("eos"));
+            restore(*fluid_->kernel, fluid_->kernel_origin, h["fluid"].at("kernel"));
+            restore(*fluid_->eos, fluid_->eos_origin, h["fluid"].at("eos"));
         }
         for (std::size_t k = 0; k < bodies_.size(); ++k) {
             const Json& j = bodies[k];
@@ -206,15 +217,15 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
             b.initial_orientation = matrix_from(j.at("initial_orientation"));
             b.started = j.at("started");
             b.unconverged_steps = j.at("unconverged_steps");
-            b.integrator->restore_state(j.at("integrator"));
+            restore(*b.integrator, b.integrator_origin, j.at("integrator"));
             // A body still held has a controller that never ran: the scene's
             // controller starts fresh (a sweep over its parameters starts from
             // one relaxed state); one that ran continues where it was.
             if (b.controller && b.started && !j.at("controller").is_null())
-                b.controller->restore_state(j["controller"]);
+                restore(*b.controller, b.controller_origin, j["controller"]);
         }
         for (std::size_t k = 0; k < boundaries_.size(); ++k)
-            boundaries_[k]->restore_state(boundaries[k].at("state"));
+            restore(*boundaries_[k], boundary_origins_[k], boundaries[k].at("state"));
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 #include "fluid/fluid_rates.hpp"
 #include "fluid/leapfrog.hpp"
 #include "loop/simulation.hpp"
+#include "plugin/finite_outputs.hpp"
 #include "rigid/rigid_coupling.hpp"
 
 namespace swell {
@@ -59,7 +60,7 @@ void Simulation::apply_boundaries_before_forces() {
         return;
     PhaseTimer timer(clock_, "boundaries");
     for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        call_boundary(k, "before forces", &BoundaryCondition::before_forces);
+        call_boundary(k, "boundaries (before forces)", &BoundaryCondition::before_forces);
 }
 
 namespace {
@@ -88,26 +89,21 @@ void Simulation::call_boundary(std::size_t k, const char* phase,
                                void (BoundaryCondition::*call)(StepContext&)) {
     const KindCounts before = count_kinds(particles_);
     StepContext c = context();
-    try {
-        (boundaries_[k].get()->*call)(c);
-    } catch (const std::exception& e) {
-        throw RunError(where() + "boundary condition " + boundary_labels_[k] + " failed " + phase +
-                       ": " + e.what());
-    }
+    call_plugin(boundary_origins_[k], site(phase), [&] { (boundaries_[k].get()->*call)(c); });
     const PointLedger& l = c.ledger;
     const KindCounts after = count_kinds(particles_);
     if (after.fluid - before.fluid != l.to_fluid - l.to_ghost ||
         after.ghosts - before.ghosts != l.spawned + l.to_ghost - l.to_fluid - l.removed ||
         after.others != before.others)
-        throw RunError(
-            where() + "boundary condition " + boundary_labels_[k] + " (" + phase + ") reported " +
-            std::to_string(l.spawned) + " spawned, " + std::to_string(l.to_fluid) +
-            " ghosts to fluid, " + std::to_string(l.to_ghost) + " fluid to ghosts, " +
-            std::to_string(l.removed) + " removed, but the fluid count went from " +
-            std::to_string(before.fluid) + " to " + std::to_string(after.fluid) + ", ghosts from " +
-            std::to_string(before.ghosts) + " to " + std::to_string(after.ghosts) +
-            " and other points from " + std::to_string(before.others) + " to " +
-            std::to_string(after.others) + "; the plugin's point balance does not close");
+        throw_plugin_fault(
+            boundary_origins_[k], site(phase), "broke the point balance",
+            "it reported " + std::to_string(l.spawned) + " spawned, " + std::to_string(l.to_fluid) +
+                " ghosts to fluid, " + std::to_string(l.to_ghost) + " fluid to ghosts, " +
+                std::to_string(l.removed) + " removed, but the fluid count went from " +
+                std::to_string(before.fluid) + " to " + std::to_string(after.fluid) +
+                ", ghosts from " + std::to_string(before.ghosts) + " to " +
+                std::to_string(after.ghosts) + " and other points from " +
+                std::to_string(before.others) + " to " + std::to_string(after.others));
     ledger_ += l;
 }
 
@@ -143,7 +139,7 @@ void Simulation::compute_forces() {
     if (!fluid_)
         return;
     PhaseTimer timer(clock_, "fluid forces");
-    update_pressure(particles_, *fluid_->eos);
+    update_pressure_checked(site("fluid forces"));
     compute_accelerations(particles_, neighbours_, fluid_->table, gravity_, fluid_->viscosity,
                           pair_terms_);
 }
@@ -173,18 +169,29 @@ void Simulation::update_controllers() {
         b.point_forces.clear();
         if (!b.controller || !b.free_at(time_))
             continue;  // a held body is not controlled
-        try {
-            b.point_forces = b.controller->update(b.state, time_, dt_);
-        } catch (const std::exception& e) {
-            throw RunError(where() + "the controller of body '" + b.name + "' failed: " + e.what());
-        }
+        const CallSite here = site("controllers");
+        b.point_forces = call_plugin(b.controller_origin, here,
+                                     [&] { return b.controller->update(b.state, time_, dt_); });
+        // A NaN force would reach the body, then its points, then the fluid,
+        // and be reported steps later as the fluid's blow-up.
+        if (const std::size_t k = first_non_finite(b.point_forces); k < b.point_forces.size())
+            throw_plugin_fault(b.controller_origin, here, "returned a non-finite value",
+                               "force " + std::to_string(k) + " of body '" + b.name + "' is " +
+                                   format_vector(b.point_forces[k].force) +
+                                   " N at the body point " +
+                                   format_vector(b.point_forces[k].body_point));
         for (const auto& pf : b.point_forces) {
             b.total_loads.force += pf.force;
             b.total_loads.torque += (b.state.orientation * pf.body_point).cross(pf.force);
         }
         // The paper's error is a mean over every controlled step, so it is taken here.
-        const auto report = b.controller->report();
+        const auto report = call_plugin(b.controller_origin, site("controllers (report)"),
+                                        [&] { return b.controller->report(); });
         if (const auto it = report.find("tracking_error"); it != report.end()) {
+            if (!std::isfinite(it->second))
+                throw_plugin_fault(
+                    b.controller_origin, here, "returned a non-finite value",
+                    "tracking_error = " + format_number(it->second) + " in its report");
             b.tracking_error_sum += std::abs(it->second);
             ++b.tracking_steps;
         }
@@ -212,21 +219,30 @@ void Simulation::integrate_bodies() {
                 if (!b.hold_free_rotation[d])
                     loads.torque[d] = 0;
             }
-        try {
-            b.report = b.integrator->step(b.state, loads, dt_, !b.started);
-        } catch (const std::exception& e) {
-            throw RunError(where() + "the integrator of body '" + b.name + "' failed: " + e.what());
-        }
+        // Loads that are not finite come from the fluid (the controller's
+        // forces were checked): the integrator is not to blame for what it does with them.
+        if (!loads.force.allFinite() || !loads.torque.allFinite())
+            throw RunError(where() + "the loads on body '" + b.name + "' are not finite (force " +
+                           format_vector(loads.force) + " N, torque " +
+                           format_vector(loads.torque) + " N m; from the fluid: force " +
+                           format_vector(b.fluid_loads.force) +
+                           " N); likely cause: the fluid blew up, the time step " +
+                           Json(dt_).dump() + " s may be too long");
+        const CallSite here = site("rigid integration");
+        b.report = call_plugin(b.integrator_origin, here,
+                               [&] { return b.integrator->step(b.state, loads, dt_, !b.started); });
+        if (const std::string bad = non_finite_members(b.state); !bad.empty())
+            throw_plugin_fault(b.integrator_origin, here, "returned a non-finite value",
+                               "a state of body '" + b.name + "' that is not finite (" + bad +
+                                   ") from finite loads (force " + format_vector(loads.force) +
+                                   " N, torque " + format_vector(loads.torque) +
+                                   " N m); the time step " + Json(dt_).dump() +
+                                   " s may be too long for them");
         b.started = true;
         if (partly_held)
             hold_in_place(b);
         if (!b.report.converged)
             ++b.unconverged_steps;
-        if (!b.state.position.allFinite() || !b.state.orientation.allFinite())
-            throw RunError(
-                where() + "body '" + b.name +
-                "' has a non-finite position or orientation; likely cause: the time step " +
-                Json(dt_).dump() + " s is too long for its loads");
     }
     set_half_step_velocities(particles_, bodies_, orientation, position, time_);
 }
@@ -284,7 +300,7 @@ void Simulation::apply_boundaries_after_integration() {
         return;
     PhaseTimer timer(clock_, "boundaries");
     for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        call_boundary(k, "after integration", &BoundaryCondition::after_integration);
+        call_boundary(k, "boundaries (after integration)", &BoundaryCondition::after_integration);
 }
 
 void Simulation::check_health() {

@@ -6,6 +6,16 @@
 
 namespace swell {
 
+namespace {
+// The controller's named values; what it throws is reported as its fault.
+std::map<std::string, double> report_of(const RigidBody& b, const Simulation& simulation) {
+    return call_plugin(
+        b.controller_origin,
+        CallSite::run("writing the body's series", simulation.steps(), simulation.time()),
+        [&] { return b.controller->report(); });
+}
+}  // namespace
+
 BodySeries::BodySeries(const Simulation& simulation, const std::filesystem::path& folder,
                        double every)
     : every_(every) {
@@ -17,7 +27,7 @@ BodySeries::BodySeries(const Simulation& simulation, const std::filesystem::path
                "fluid_fx,fluid_fy,fluid_fz,fluid_tx,fluid_ty,fluid_tz,fx,fy,fz,iterations,held";
         std::vector<std::string> columns;
         if (b.controller)
-            for (const auto& [name, value] : b.controller->report())
+            for (const auto& [name, value] : report_of(b, simulation))
                 columns.push_back(name);
         for (const auto& c : columns)
             out << ',' << c;
@@ -62,7 +72,7 @@ void BodySeries::write(const Simulation& simulation, bool force) {
         row(b.total_loads.force);
         out << ',' << b.report.iterations << ',' << (b.free_at(simulation.time()) ? 0 : 1);
         if (b.controller) {
-            const auto report = b.controller->report();
+            const auto report = report_of(b, simulation);
             for (const auto& c : report_columns_[k]) {
                 auto it = report.find(c);
                 out << ',' << (it == report.end() ? 0.0 : it->second);

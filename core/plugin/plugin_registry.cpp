@@ -265,26 +265,28 @@ const LoadedLibrary* PluginRegistry::library_of(const std::string& category,
     return it == type_library_.end() ? nullptr : &loaded_[it->second];
 }
 
+PluginOrigin PluginRegistry::origin(const std::string& category, const std::string& name,
+                                    const std::string& pointer) const {
+    const LoadedLibrary* lib = library_of(category, name);
+    return PluginOrigin{category, name, pointer, lib ? lib->file : std::filesystem::path()};
+}
+
 std::unique_ptr<PluginObject> PluginRegistry::create_object(const std::string& category,
                                                             const std::string& name,
                                                             const Parameters& parameters,
                                                             const PluginContext& context) {
     const TypeInfo& info = type(category, name);
-    const LoadedLibrary* lib = library_of(category, name);
-    const std::string origin = category + " '" + name + "' (plugin " +
-                               (lib ? lib->file.filename().string() : std::string("?")) + ")";
+    // The caller names the place in the scene (its message starts with it).
+    const std::string who = origin(category, name, "").describe();
+    std::unique_ptr<PluginObject> object;
     try {
-        std::unique_ptr<PluginObject> object = info.factory(parameters, context);
-        if (!object)
-            throw InputError(origin + ": the factory returned no object");
-        return object;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw InputError(origin + " refused its parameters: " + e.what());
+        object = info.factory(parameters, context);
     } catch (...) {
-        throw InputError(origin + " failed with an unknown exception");
+        throw InputError(who + " refused its parameters: " + current_exception_text());
     }
+    if (!object)
+        throw InputError(who + ": the factory returned no object");
+    return object;
 }
 
 }  // namespace swell

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "plugin/plugin_fault.hpp"
 #include "swell/registrar.hpp"
 
 namespace swell {
@@ -53,11 +54,15 @@ class PluginRegistry {
     const std::vector<LoadedLibrary>& loaded_libraries() const { return loaded_; }
     // The library a registered type came from.
     const LoadedLibrary* library_of(const std::string& category, const std::string& name) const;
+    // Who an object of a registered type placed at `pointer` in the scene is,
+    // for the messages about its faults.
+    PluginOrigin origin(const std::string& category, const std::string& name,
+                        const std::string& pointer) const;
     const std::vector<std::filesystem::path>& search_path() const { return search_path_; }
 
     // Makes an object and checks it implements the category's interface.
-    // Exceptions from the plugin's factory become InputError naming the type
-    // and the library (the caller adds the place in the scene).
+    // Exceptions of any type from the plugin's factory become InputError
+    // naming the type and the library (the caller adds the place in the scene).
     template <class Interface>
     std::unique_ptr<Interface> create(const std::string& name, const Parameters& parameters,
                                       const PluginContext& context);
@@ -91,12 +96,9 @@ std::unique_ptr<Interface> PluginRegistry::create(const std::string& name,
     std::unique_ptr<PluginObject> object =
         create_object(Interface::category_name, name, parameters, context);
     auto* typed = dynamic_cast<Interface*>(object.get());
-    if (!typed) {
-        const LoadedLibrary* lib = library_of(Interface::category_name, name);
-        throw InputError("plugin type '" + name + "' registered as " + Interface::category_name +
-                         " by " + (lib ? lib->file.string() : std::string("?")) +
-                         " does not implement that interface");
-    }
+    if (!typed)
+        throw InputError(origin(Interface::category_name, name, "").describe() +
+                         " does not implement the interface of its category");
     object.release();
     return std::unique_ptr<Interface>(typed);
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin/plugin_fault.hpp"
 #include "swell/controller.hpp"
 #include "swell/rigid_integrator.hpp"
 
@@ -26,9 +27,10 @@ struct RigidBody {
     Eigen::Matrix3d initial_orientation =
         Eigen::Matrix3d::Identity();  // R(0), for angles since the start
     std::unique_ptr<RigidIntegrator> integrator;
-    std::unique_ptr<Controller> controller;  // null: no controller
-    double hold_until = 0;                   // the body stays fixed while t < hold_until
-    bool volume_correction = true;           // c_V = h^n / V_i, else 1
+    std::unique_ptr<Controller> controller;             // null: no controller
+    PluginOrigin integrator_origin, controller_origin;  // for messages about their faults
+    double hold_until = 0;                              // the body stays fixed while t < hold_until
+    bool volume_correction = true;                      // c_V = h^n / V_i, else 1
     ForceReading force_reading = ForceReading::Pressure;
     bool started = false;  // false until its first free step
 

@@ -62,7 +62,7 @@ swell_cli_test(plugin.wrong_fingerprint 2 "was built with 'sdk=0.1;stdlib=libstd
                ENV "${broken}/wrong_fingerprint" -- validate ${valid} "--set=/fluid/eos={\"type\":\"other_build\"}")
 swell_cli_test(plugin.duplicate_type 2 "duplicate kernel type 'cubic_spline': provided by .*duplicate_type.so and .*kernels.so"
                ENV "${broken}/duplicate_type" -- validate ${valid})
-swell_cli_test(plugin.throwing_factory 2 "/fluid/eos: eos 'throwing' \\(plugin broken_throwing_factory.so\\) refused its parameters: deliberate failure in the constructor"
+swell_cli_test(plugin.throwing_factory 2 "/fluid/eos: eos 'throwing' from /.*/throwing_factory/broken_throwing_factory\\.so refused its parameters: deliberate failure in the constructor"
                ENV "${broken}/throwing_factory" -- validate ${valid} "--set=/fluid/eos={\"type\":\"throwing\"}")
 swell_cli_test(plugin.throwing_registration 2 "failed while registering its types \\(unknown exception\\)"
                ENV "${broken}/throwing_registration" -- validate ${valid} "--set=/fluid/eos={\"type\":\"never\"}")
@@ -72,6 +72,53 @@ swell_cli_test(plugin.manifest_mismatch 2 "does not match its manifest .*promise
                ENV "${broken}/manifest_mismatch" -- validate ${valid} "--set=/fluid/eos={\"type\":\"promised\"}")
 swell_cli_test(plugin.not_a_library 2 "cannot load plugin library .*not_a_library.so: .*"
                ENV "${broken}/not_a_library" -- validate ${valid} "--set=/fluid/eos={\"type\":\"text\"}")
+
+# Plugins that fail during a run (issue 7): each fault stops the run with the
+# plugin's type, its place in the scene, its library and the phase, exit 1
+# (a fault found at set-up is bad input, exit 2); never a crash.
+set(channel "${scenes}/channel_body_2d.json")
+set(controlled --set /bodies/0/hold_until=0 --quiet)
+swell_cli_test(plugin.controller_throws_mid_run 1
+  "^swell: run failed: controller 'throws_mid_run' \\(/bodies/0/controller\\) from /.*/broken_throwing_controller\\.so threw during 'controllers' at step 10, t = 0\\.005 s: deliberate failure in update\\(\\)$"
+  ENV "${broken}/throwing_controller"
+  -- run ${channel} ${controlled} "--set=/bodies/0/controller={\"type\":\"throws_mid_run\",\"at\":0.005}" --out ${CMAKE_CURRENT_BINARY_DIR}/runs/throws_mid_run)
+swell_cli_test(plugin.controller_throws_on_save 1
+  "^swell: run failed: controller 'throws_on_save' \\(/bodies/0/controller\\) from /.*/broken_throwing_controller\\.so threw during 'saving a checkpoint' at step 2, t = 0\\.001 s: deliberate failure in save_state\\(\\)$"
+  ENV "${broken}/throwing_controller"
+  -- run ${channel} ${controlled} "--set=/bodies/0/controller={\"type\":\"throws_on_save\"}" --set /time/end=0.001 --set /output/final_checkpoint=true --out ${CMAKE_CURRENT_BINARY_DIR}/runs/throws_on_save)
+swell_cli_test(plugin.boundary_throws_non_std 1
+  "^swell: run failed: boundary 'throws_non_std' \\(/boundaries/0\\) from /.*/broken_non_std_exception\\.so threw during 'boundaries \\(after integration\\)' at step 3, t = 0\\.0006[0-9]* s: an exception not derived from std::exception$"
+  ENV "${broken}/non_std_exception"
+  -- run ${valid} "--set=/boundaries=[{\"type\":\"throws_non_std\"}]" --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/throws_non_std)
+swell_cli_test(plugin.controller_nan_forces 1
+  "^swell: run failed: controller 'nan_forces' \\(/bodies/0/controller\\) from /.*/broken_nan_controller\\.so returned a non-finite value during 'controllers' at step 10, t = 0\\.005 s: force 0 of body 'board' is \\(0, nan, 0\\) N at the body point \\(0, 0, 0\\)$"
+  ENV "${broken}/nan_controller"
+  -- run ${channel} ${controlled} "--set=/bodies/0/controller={\"type\":\"nan_forces\",\"at\":0.005}" --out ${CMAKE_CURRENT_BINARY_DIR}/runs/nan_forces)
+swell_cli_test(plugin.integrator_nan_state 1
+  "^swell: run failed: rigid_integrator 'nan_state' \\(/bodies/0/integrator\\) from /.*/broken_nan_models\\.so returned a non-finite value during 'rigid integration' at step [0-9]+, t = [0-9.]+ s: a state of body 'board' that is not finite \\(position\\) from finite loads"
+  ENV "${broken}/nan_models"
+  -- run ${channel} ${controlled} "--set=/bodies/0/integrator={\"type\":\"nan_state\"}" --out ${CMAKE_CURRENT_BINARY_DIR}/runs/nan_state)
+swell_cli_test(plugin.eos_nan_mid_run 1
+  "^swell: run failed: eos 'nan_above_rest' \\(/fluid/eos\\) from /.*/broken_nan_models\\.so returned a non-finite value during 'fluid forces' at step [1-9][0-9]*, t = [0-9.]+ s: a pressure of nan Pa for the density 100[0-9.]+ kg/m\\^3 of (fluid|wall) point [0-9]+$"
+  ENV "${broken}/nan_models"
+  -- run ${valid} "--set=/fluid/eos={\"type\":\"nan_above_rest\"}" --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/nan_eos)
+swell_cli_test(plugin.kernel_nan_at_setup 2
+  "/fluid/kernel: kernel 'nan_kernel' from /.*/broken_nan_models\\.so returned a non-finite value during 'tabulating the kernel': a value or derivative that is not finite at q = 1\\.000488"
+  ENV "${broken}/nan_models"
+  -- validate ${valid} "--set=/fluid/kernel={\"type\":\"nan_kernel\"}")
+
+# A plugin that writes past the end of a store column: no check of the core can
+# see it, the sanitizer build must, and its report must point into the plugin's
+# library (frame #0: symbolize=0 prints each frame's module and offset).
+if(SWELL_SANITIZE)
+  add_test(NAME cli.plugin.out_of_bounds_write_is_reported
+    COMMAND $<TARGET_FILE:swell> run ${valid} "--set=/boundaries=[{\"type\":\"writes_past_end\"}]" --quiet
+            --out ${CMAKE_CURRENT_BINARY_DIR}/runs/out_of_bounds
+    WORKING_DIRECTORY "${scenes}")
+  set_tests_properties(cli.plugin.out_of_bounds_write_is_reported PROPERTIES
+    ENVIRONMENT "SWELL_PLUGIN_PATH=${broken}/out_of_bounds;ASAN_OPTIONS=symbolize=0"
+    PASS_REGULAR_EXPRESSION "ERROR: AddressSanitizer: heap-buffer-overflow on address [^\n]*\nWRITE of size 8 [^\n]*\n *#0 0x[0-9a-f]+ +\\([^)]*/broken_out_of_bounds\\.so\\+0x[0-9a-f]+\\)")
+endif()
 
 # What works: the listing names every shipped type with its parameters.
 add_test(NAME cli.plugins_lists_parameters COMMAND $<TARGET_FILE:swell> plugins)

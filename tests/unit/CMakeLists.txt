@@ -4,7 +4,8 @@ add_executable(unit_tests
   closest_match_test.cpp
   kernel_test.cpp
   cell_list_test.cpp
-  lattice_test.cpp)
+  lattice_test.cpp
+  plugin_fault_test.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(unit_tests PRIVATE swell_core GTest::gtest_main)
 # kernel_test.cpp loads the real kernel and eos plugins from the build's plugin folder.

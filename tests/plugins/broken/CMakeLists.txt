@@ -22,3 +22,12 @@ file(MAKE_DIRECTORY "${broken_root}/not_a_library")
 file(WRITE "${broken_root}/not_a_library/not_a_library.so" "this is text, not an ELF file\n")
 file(WRITE "${broken_root}/not_a_library/not_a_library.swell-plugin"
   "{\"library\": \"not_a_library.so\", \"provides\": {\"eos\": [\"text\"]}}\n")
+
+# Plugins that fail at run time (issue 7): the core reports each fault with
+# the type, the library and the phase (tests/cli), and the sanitizer build
+# catches the one no check can see (the write past the end of a column).
+broken_plugin(throwing_controller "controller:throws_mid_run;controller:throws_on_save")
+broken_plugin(non_std_exception boundary:throws_non_std)
+broken_plugin(nan_controller controller:nan_forces)
+broken_plugin(nan_models "kernel:nan_kernel;eos:nan_above_rest;rigid_integrator:nan_state")
+broken_plugin(out_of_bounds boundary:writes_past_end)
