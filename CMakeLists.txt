@@ -14,6 +14,7 @@ option(SWELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SWELL_WERROR "Treat warnings as errors" OFF)
 option(SWELL_FUZZ "Build the libFuzzer harnesses too (clang only; see tools/fuzz.sh)" OFF)
 option(SWELL_NATIVE "Compile the core's hot loops for this machine's CPU (-march=native)" ON)
+option(SWELL_TSAN "Build with ThreadSanitizer for the threaded tests (clang and its libomp; ctest -L threaded)" OFF)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -41,6 +42,29 @@ if(SWELL_SANITIZE)
   # -O1 keeps the instrumented build quick to compile and fast enough to run.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWELL_TSAN)
+  if(SWELL_SANITIZE OR SWELL_FUZZ)
+    message(FATAL_ERROR "SWELL_TSAN cannot be combined with SWELL_SANITIZE or SWELL_FUZZ: "
+                        "ThreadSanitizer and AddressSanitizer cannot share one build")
+  endif()
+  # GCC's libgomp is not instrumented, and TSan then reports races on the
+  # runtime's own barriers and reductions that are not there. LLVM's libomp
+  # is not instrumented either, but its Archer tool tells TSan about every
+  # OpenMP synchronisation (docs/decisions.md, issue 7); tests/CMakeLists.txt
+  # links it into the test executables.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWELL_TSAN needs clang and its OpenMP runtime (libomp-dev): "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  string(REGEX MATCH "^[0-9]+" swell_clang_major "${CMAKE_CXX_COMPILER_VERSION}")
+  find_library(SWELL_ARCHER_LIBRARY NAMES archer HINTS "/usr/lib/llvm-${swell_clang_major}/lib")
+  if(NOT SWELL_ARCHER_LIBRARY)
+    message(FATAL_ERROR "SWELL_TSAN needs libarcher.so, LLVM's OpenMP tool for "
+                        "ThreadSanitizer (Debian: libomp-${swell_clang_major}-dev)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O1 -gline-tables-only)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # The build tree has the layout of an installation: bin/swell, lib/libswell-core.so,

@@ -32,9 +32,9 @@ function(swell_add_plugin name)
   target_link_libraries(${name} PRIVATE swell::core)
   # An undefined symbol (an Eigen member used without its header, say) fails
   # the link here rather than the dlopen at run time. Not in swell's fuzzing
-  # build: clang puts the sanitizer and coverage runtimes in the executable
-  # only, and plugins find them there when loaded.
-  if(NOT SWELL_FUZZ)
+  # and ThreadSanitizer builds: clang puts the sanitizer and coverage runtimes
+  # in the executable only, and plugins find them there when loaded.
+  if(NOT SWELL_FUZZ AND NOT SWELL_TSAN)
     target_link_options(${name} PRIVATE -Wl,--no-undefined)
   endif()
   set_target_properties(${name} PROPERTIES

@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The tests labelled `threaded` run the OpenMP loops on 2 threads; they are
+# what the ThreadSanitizer build (SWELL_TSAN) runs: ctest -L threaded.
+set(SWELL_THREADED_TEST_ENVIRONMENT "OMP_NUM_THREADS=2")
 add_subdirectory(unit)
 add_subdirectory(plugins/broken)
 add_subdirectory(cli)
@@ -14,3 +17,17 @@ add_subdirectory(boundaries)
 add_test(NAME tools.linearised_surfer_eigenvalues
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/linearised_surfer.py --check)
 add_subdirectory(fuzz)
+
+# What the tests labelled `threaded` need, so that the ThreadSanitizer step of
+# .ci/run builds only that: cmake --build build-tsan --target threaded_tests.
+set(swell_threaded_test_executables unit_tests boundary_tests)
+add_custom_target(threaded_tests DEPENDS ${swell_threaded_test_executables})
+if(SWELL_TSAN)
+  # Archer, linked (libomp finds it without OMP_TOOL_LIBRARIES), and TSan's
+  # options compiled in: the executables need no environment (ctest writes
+  # only the first entry of a list-valued ENVIRONMENT of discovered tests).
+  add_library(swell_tsan_runtime OBJECT support/tsan_runtime.cpp)
+  foreach(target IN LISTS swell_threaded_test_executables)
+    target_link_libraries(${target} PRIVATE swell_tsan_runtime ${SWELL_ARCHER_LIBRARY})
+  endforeach()
+endif()

@@ -67,7 +67,7 @@ std::string format_report(const BenchReport& r) {
     add("particle-steps per second %.3e\n", r.particle_steps_per_second);
     add("interactions per second   %.3e (%.1f neighbours per point)\n", r.interactions_per_second,
         r.neighbours_per_point);
-    add("phases:\n");
+    text += "phases:\n";  // not add(): clang warns on a format with no arguments
     double timed = 0;
     for (const auto& [phase, seconds] : r.phase_seconds)
         timed += seconds;

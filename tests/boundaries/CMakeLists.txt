@@ -8,5 +8,9 @@ if(OpenMP_CXX_FOUND)  # the determinism test sets the number of threads
   target_link_libraries(boundary_tests PRIVATE OpenMP::OpenMP_CXX)
 endif()
 add_dependencies(boundary_tests kernels eos boundaries rigid controllers)
-gtest_discover_tests(boundary_tests TEST_PREFIX boundaries. PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1
-  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(boundary_tests TEST_PREFIX boundaries. TEST_FILTER "-Determinism.*"
+  PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
+# The determinism test runs the whole loop on 2 threads: label threaded, which
+# the ThreadSanitizer build runs (SWELL_TSAN, .ci/run).
+gtest_discover_tests(boundary_tests TEST_PREFIX boundaries. TEST_FILTER "Determinism.*"
+  PROPERTIES LABELS threaded ENVIRONMENT "${SWELL_THREADED_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
