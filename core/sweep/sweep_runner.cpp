@@ -54,6 +54,9 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     SweepResult result;
     result.folder = options.out.empty() ? fs::path("runs") / spec.file.stem() : options.out;
 
+    if (!spec.from.empty() && !fs::is_regular_file(spec.from))
+        throw InputError(spec.file.string() + ": /from: cannot read the checkpoint " +
+                         spec.from.string() + ": no such file");
     // Every member's scene first: a typo in the last member is found before
     // the first has run for hours.
     std::vector<Json> resolved;
@@ -120,6 +123,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
         run.strict = options.strict;
         run.quiet = options.quiet;
         run.resume = !run_folder::rolling_checkpoints(folder).empty();
+        if (!run.resume)
+            run.from = spec.from;
         log->info("member '{}' ({}/{}): {}", m.name, k + 1, spec.members.size(),
                   run.resume ? "resuming its run" : "running");
         try {

@@ -95,9 +95,9 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
     if (!j.is_object())
         source.fail("", "expected the sweep to be an object, found " + describe_found(j));
     for (const auto& [key, value] : j.items())
-        if (key != "scene" && key != "set" && key != "members" && key != "grid")
+        if (key != "scene" && key != "from" && key != "set" && key != "members" && key != "grid")
             source.fail("/" + SweepReader::token(key),
-                        "unknown key '" + key + "'; valid keys: scene, set, members, grid",
+                        "unknown key '" + key + "'; valid keys: scene, from, set, members, grid",
                         /*at_key=*/true);
 
     SweepSpec spec;
@@ -112,6 +112,14 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
     spec.scene = j["scene"].get<std::string>();
     if (spec.scene.is_relative())
         spec.scene = fs::path(file).parent_path() / spec.scene;
+    if (j.contains("from")) {
+        if (!j["from"].is_string() || j["from"].get<std::string>().empty())
+            source.fail("/from", "expected the checkpoint file every member starts from, found " +
+                                     describe_found(j["from"]));
+        spec.from = j["from"].get<std::string>();
+        if (spec.from.is_relative())
+            spec.from = fs::path(file).parent_path() / spec.from;
+    }
 
     const std::vector<SetOverride> common =
         j.contains("set") ? read.overrides(j["set"], "/set") : std::vector<SetOverride>{};

@@ -9,6 +9,9 @@
 //
 //   {"scene": "...", "grid": {"/fluid/eos/c": [20, 40], "/time/step": [1e-4, 2e-4]}}
 //
+// "from" (optional, relative to this file) names a checkpoint every member
+// starts from, as `swell run --from` does: one relaxed state, many runs.
+//
 // A grid's members are member_000, member_001, ...: the pointers in
 // alphabetical order, the last varying fastest. Errors name the file, line,
 // column and JSON pointer, what was expected and what was found.
@@ -32,6 +35,7 @@ struct SweepMember {
 struct SweepSpec {
     std::filesystem::path file;   // the sweep file, as given
     std::filesystem::path scene;  // the base scene, resolved against the sweep file's folder
+    std::filesystem::path from;   // the checkpoint members start from; empty: the scene's start
     std::vector<SweepMember> members;
 };
 

@@ -179,6 +179,12 @@ add_test(NAME cli.sweep_interrupt_and_resume
           ${scenes}/channel_body_2d.json ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_resume)
 set_tests_properties(cli.sweep_interrupt_and_resume PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" TIMEOUT 600)
+# "from": every member starts from one checkpoint, as swell run --from would.
+add_test(NAME cli.sweep_from_a_checkpoint
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_from.sh $<TARGET_FILE:swell>
+          ${valid} ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_from)
+set_tests_properties(cli.sweep_from_a_checkpoint PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "sweep from a checkpoint: ok")
 # A grid of 2 x 2: four members, each finished, in the order of the pointers (the last fastest).
 set(sweeps "${PROJECT_SOURCE_DIR}/tests/sweeps")
 add_test(NAME cli.sweep_grid_runs_every_member
@@ -193,10 +199,11 @@ function(swell_sweep_test name pattern)
   swell_cli_test(sweep.${name} 2 "${pattern}" -- sweep ${sweeps}/broken/${name}.json
                  --out ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_${name})
 endfunction()
-swell_sweep_test(unknown_key "unknown_key.json:3:3: /memebrs: unknown key 'memebrs'; valid keys: scene, set, members, grid$")
+swell_sweep_test(unknown_key "unknown_key.json:3:3: /memebrs: unknown key 'memebrs'; valid keys: scene, from, set, members, grid$")
 swell_sweep_test(no_scene "no_scene.json:1:1: /: missing required key 'scene'")
 swell_sweep_test(members_and_grid "members_and_grid.json:1:1: /: expected exactly one of 'members' \\(a list\\) and 'grid' .*found both$")
 swell_sweep_test(not_a_pointer "not_a_pointer.json:4:24: /members/1/set/time~1end: expected a JSON pointer into the scene such as /time/end, found 'time/end'$")
+swell_sweep_test(from_not_a_file_name "from_not_a_file_name.json:3:11: /from: expected the checkpoint file every member starts from, found 3$")
 swell_sweep_test(grid_value_not_a_list "grid_value_not_a_list.json:3:25: /grid/~1time~1end: expected a non-empty list of values, found 0.004$")
 swell_sweep_test(duplicate_name "duplicate_name.json:4:24: /members/1/name: expected each member's name once, found 'a' again$")
 swell_sweep_test(bad_name "bad_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_', '-' and '.', found the string \"../outside\"$")
