@@ -5,13 +5,13 @@
 # leaves crash-* in build-fuzz/NAME/: copy it into the corpus as
 # regression_WHAT, fix the bug, and fuzz.replay_NAME keeps it as a test.
 #
-#   tools/fuzz.sh [SECONDS_EACH=60] [NAME ...]    (NAME: scene_loader set_override checkpoint_reader)
+#   tools/fuzz.sh [SECONDS_EACH=60] [NAME ...]    (NAME: scene_loader set_override checkpoint_reader sweep_parser)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(scene_loader set_override checkpoint_reader)
+[ ${#names[@]} -gt 0 ] || names=(scene_loader set_override checkpoint_reader sweep_parser)
 
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DSWELL_FUZZ=ON -DSWELL_BUILD_TESTS=ON -DSWELL_NATIVE=OFF >/dev/null

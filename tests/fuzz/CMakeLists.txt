@@ -4,7 +4,7 @@
 #    ever crashed a harness stays a regression test, under ASan too;
 #  - with clang and -DSWELL_FUZZ=ON (tools/fuzz.sh does it): fuzz_NAME, the
 #    libFuzzer binary that searches for new crashes.
-set(swell_fuzz_harnesses scene_loader set_override checkpoint_reader)
+set(swell_fuzz_harnesses scene_loader set_override checkpoint_reader sweep_parser)
 foreach(name IN LISTS swell_fuzz_harnesses)
   add_executable(fuzz_replay_${name} fuzz_${name}.cpp replay_main.cpp)
   target_include_directories(fuzz_replay_${name} PRIVATE ${PROJECT_SOURCE_DIR}/core)
