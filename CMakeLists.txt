@@ -14,6 +14,8 @@ option(SWELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SWELL_WERROR "Treat warnings as errors" OFF)
 option(SWELL_FUZZ "Build the libFuzzer harnesses too (clang only; see tools/fuzz.sh)" OFF)
 option(SWELL_NATIVE "Compile the core's hot loops for this machine's CPU (-march=native)" ON)
+option(SWELL_VALIDATION_TESTS "Build the validation tests (physics at full scale; the sanitizer builds skip them)" ON)
+option(SWELL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks when the library is there" ON)
 option(SWELL_TSAN "Build with ThreadSanitizer for the threaded tests (clang and its libomp; ctest -L threaded)" OFF)
 
 include(GNUInstallDirs)
@@ -84,8 +86,10 @@ if(SWELL_BUILD_TESTS)
 endif()
 
 # Micro-benchmarks (Google Benchmark), when the library is there.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(SWELL_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+endif()
+if(SWELL_BUILD_BENCHMARKS AND benchmark_FOUND)
   add_subdirectory(tools/microbench)
 endif()
 
