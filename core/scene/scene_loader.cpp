@@ -174,23 +174,8 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
     scene.source.text = text;
     scene.directory = fs::path(file).parent_path();
 
-    Json raw;
-    try {
-        raw = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
-        // syntax error while parsing object - ..."; keep the part after "syntax error".
-        if (auto at = what.find("syntax error"); at != std::string::npos)
-            what = what.substr(at);
-        throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
-                         ": not valid JSON: " + what);
-    } catch (const Json::exception& e) {
-        // A number too large for a double ("1e999999") is out_of_range, not a
-        // parse error, and carries no position (found by fuzzing).
-        throw SceneError(file + ": not valid JSON: " + e.what());
-    }
+    Json raw = parse_json_text(
+        file, text);  // not const: operator[] of a const json asserts on a missing key
     scene.source.locator = JsonLocator(text);
     if (!raw.is_object())
         scene.source.fail("", "expected the scene to be an object, found " + describe_found(raw));

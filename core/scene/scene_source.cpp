@@ -4,6 +4,25 @@
 
 namespace swell {
 
+nlohmann::json parse_json_text(const std::string& file, const std::string& text) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        const SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
+        std::string what = e.what();
+        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
+        // syntax error while parsing object - ..."; keep the part after "syntax error".
+        if (auto at = what.find("syntax error"); at != std::string::npos)
+            what = what.substr(at);
+        throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
+                         ": not valid JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {
+        // A number too large for a double ("1e999999") is out_of_range, not a
+        // parse error, and carries no position (found by fuzzing).
+        throw SceneError(file + ": not valid JSON: " + e.what());
+    }
+}
+
 void SceneSource::fail(const std::string& pointer, const std::string& message, bool at_key) const {
     // Built with append rather than operator+ chains: GCC 12 at -O3 warns
     // falsely (-Wrestrict, GCC bug 105329) on long chains of string +.

@@ -28,6 +28,10 @@ struct SceneSource {
                            bool at_key = false) const;
 };
 
+// Parses a JSON file's text; throws SceneError "FILE:LINE:COL: not valid
+// JSON: ..." with the place of a syntax error (scenes and sweep files alike).
+nlohmann::json parse_json_text(const std::string& file, const std::string& text);
+
 // A short description of a JSON value for "found ..." in messages.
 std::string describe_found(const nlohmann::json& value);
 

@@ -76,20 +76,8 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
     SceneSource source;
     source.file = file;
     source.text = text;
-    Json j;
-    try {
-        j = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-        const SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        // As the scene loader: keep nlohmann's text from "syntax error" on.
-        if (auto at = what.find("syntax error"); at != std::string::npos)
-            what = what.substr(at);
-        throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
-                         ": not valid JSON: " + what);
-    } catch (const Json::exception& e) {
-        throw SceneError(file + ": not valid JSON: " + e.what());
-    }
+    Json j = parse_json_text(
+        file, text);  // not const: operator[] of a const json asserts on a missing key
     source.locator = JsonLocator(text);
     const SweepReader read(source);
     if (!j.is_object())
