@@ -174,8 +174,8 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
     scene.source.text = text;
     scene.directory = fs::path(file).parent_path();
 
-    Json raw = parse_json_text(
-        file, text);  // not const: operator[] of a const json asserts on a missing key
+    // Not const: operator[] of a const json asserts on a missing key.
+    Json raw = parse_json_text(file, text);
     scene.source.locator = JsonLocator(text);
     if (!raw.is_object())
         scene.source.fail("", "expected the scene to be an object, found " + describe_found(raw));

@@ -76,8 +76,8 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
     SceneSource source;
     source.file = file;
     source.text = text;
-    Json j = parse_json_text(
-        file, text);  // not const: operator[] of a const json asserts on a missing key
+    // Not const: operator[] of a const json asserts on a missing key.
+    Json j = parse_json_text(file, text);
     source.locator = JsonLocator(text);
     const SweepReader read(source);
     if (!j.is_object())
