@@ -36,6 +36,7 @@ add_library(swell_core SHARED
   output/probes.cpp
   output/series_file.cpp
   output/progress.cpp
+  output/run_log.cpp
   output/vtk_writer.cpp
   sweep/sweep_spec.cpp
   sweep/sweep_runner.cpp)

@@ -1,8 +1,6 @@
 #include "checkpoint/checkpoint_file.hpp"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
@@ -111,12 +109,10 @@ CheckpointContents parse_checkpoint(const std::string& in, const std::string& na
 }
 
 CheckpointContents read_checkpoint_file(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
+    const std::optional<std::string> bytes = read_whole_file(file);
+    if (!bytes)
         throw InputError("checkpoint " + file.string() + ": cannot be opened");
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return parse_checkpoint(bytes.str(), file.string());
+    return parse_checkpoint(*bytes, file.string());
 }
 
 }  // namespace swell

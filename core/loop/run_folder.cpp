@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
+#include "output/atomic_file.hpp"
 
 namespace swell::run_folder {
 
@@ -88,14 +87,12 @@ void remove_unfinished_writes(const fs::path& folder) {
 
 std::optional<std::string> run_status(const fs::path& folder) {
     const fs::path file = folder / summary;
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
+    const std::optional<std::string> text = read_whole_file(file);
+    if (!text)
         return std::nullopt;
-    std::ostringstream text;
-    text << in.rdbuf();
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text.str());
+        j = nlohmann::json::parse(*text);
     } catch (const std::exception&) {
         throw InputError(file.string() +
                          ": expected the JSON summary a run writes, found text "

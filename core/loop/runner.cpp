@@ -1,8 +1,6 @@
 #include "loop/runner.hpp"
 
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
+#include <spdlog/sinks/sink.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +17,7 @@
 #include "output/body_series.hpp"
 #include "output/probes.hpp"
 #include "output/progress.hpp"
+#include "output/run_log.hpp"
 #include "output/sample_schedule.hpp"
 #include "output/series_file.hpp"
 #include "output/vtk_writer.hpp"
@@ -29,20 +28,6 @@ namespace swell {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A resumed run appends to the log of the run it continues.
-std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file, bool append) {
-    auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    console->set_pattern("%^%l%$: %v");
-    console->set_level(spdlog::level::info);
-    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(),
-                                                                    /*truncate=*/!append);
-    file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] %l: %v");
-    auto logger = std::make_shared<spdlog::logger>("run", spdlog::sinks_init_list{console, file});
-    logger->set_level(spdlog::level::info);
-    logger->flush_on(spdlog::level::info);
-    return logger;
-}
 
 class SeriesCsv {
   public:
@@ -81,6 +66,29 @@ PointLedger ledger_from(const Json& j) {
     return PointLedger{j.at("spawned"), j.at("to_fluid"), j.at("to_ghost"), j.at("removed")};
 }
 
+// What a rolling checkpoint says of the run's outputs when it was written:
+// each series file's length, the frames, and where the run began.
+struct RunRecord {
+    SeriesLengths series;
+    std::vector<VtkSeries::Entry> frames;
+    std::size_t fluid_at_start = 0;
+    PointLedger ledger_at_start;
+};
+
+RunRecord read_run_record(const Json& run, const fs::path& checkpoint) {
+    try {
+        return RunRecord{run.at("series").get<SeriesLengths>(),
+                         run.at("frames").get<std::vector<VtkSeries::Entry>>(),
+                         run.at("start").at("fluid").get<std::size_t>(),
+                         ledger_from(run.at("start").at("ledger"))};
+    } catch (const std::exception& e) {
+        throw InputError("checkpoint " + checkpoint.string() +
+                         ": expected a run record (the series files' lengths, the frames and "
+                         "where the run began), found " +
+                         run.dump() + " (" + e.what() + ")");
+    }
+}
+
 }  // namespace
 
 RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
@@ -106,14 +114,15 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     if (!options.resume)
         write_file_atomically(result.folder / run_folder::resolved_scene,
                               scene.resolved.dump(2) + "\n", Sync::to_disk);
-    auto log = make_logger(result.folder / run_folder::log, options.resume);
+    // A resumed run appends to the log of the run it continues.
+    auto log = make_run_log("run", result.folder / run_folder::log, "", options.resume);
     log->info("swell {} {} scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING,
               options.resume ? "resuming" : "running", name, scene.source.file,
               result.folder.string());
 
     Simulation simulation(scene);
     // A resumed run's record of its outputs at the checkpoint (rolling checkpoints carry one).
-    Json record;
+    std::optional<RunRecord> record;
     std::optional<SeriesLengths> resume_lengths;
     fs::path resumed_from;
     if (options.resume) {
@@ -123,14 +132,8 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         resumed_from = point.checkpoint.file;
         simulation.restore_checkpoint(point.contents, resumed_from.string(),
                                       Simulation::Restored::continued);
-        record = point.contents.header["run"];
-        try {
-            resume_lengths = record.at("series").get<SeriesLengths>();
-        } catch (const std::exception& e) {
-            throw InputError("checkpoint " + resumed_from.string() +
-                             ": expected a run record with the series files' lengths, found " +
-                             record.dump() + " (" + e.what() + ")");
-        }
+        record = read_run_record(point.contents.header["run"], resumed_from);
+        resume_lengths = record->series;
         // Whatever the interrupted run did after this checkpoint is done again.
         run_folder::remove_rolling_checkpoints_after(result.folder, simulation.steps());
         run_folder::remove_unfinished_writes(result.folder);
@@ -191,17 +194,10 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     double point_steps = 0;  // points advanced, summed over this run's steps (the count changes)
     // Where the run began, for the summary's point balance: here, or for a
     // resumed run where the run it continues began.
-    std::size_t fluid_at_start = simulation.particles().count(Kind::Fluid);
-    PointLedger ledger_at_start = simulation.point_ledger();  // not zero after --from
-    if (options.resume) {
-        try {
-            fluid_at_start = record.at("start").at("fluid").get<std::size_t>();
-            ledger_at_start = ledger_from(record["start"].at("ledger"));
-        } catch (const std::exception& e) {
-            throw InputError("checkpoint " + resumed_from.string() +
-                             ": expected where the run began in its run record (" + e.what() + ")");
-        }
-    }
+    const std::size_t fluid_at_start =
+        record ? record->fluid_at_start : simulation.particles().count(Kind::Fluid);
+    const PointLedger ledger_at_start =
+        record ? record->ledger_at_start : simulation.point_ledger();  // not zero after --from
 
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] {
@@ -227,15 +223,9 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         // Frames at t = 0, every `frame_every` of simulated time, and at the end.
         double next_frame = 0;
         long long last_written_step = -1;
-        if (options.resume) {
+        if (record) {
             // The checkpoint's step was written (or not due) before the checkpoint.
-            try {
-                frames.resume(record.at("frames").get<std::vector<VtkSeries::Entry>>());
-            } catch (const Json::exception& e) {
-                throw InputError("checkpoint " + resumed_from.string() +
-                                 ": expected the list of frames in its run record (" + e.what() +
-                                 ")");
-            }
+            frames.resume(record->frames);
             last_written_step = simulation.steps();
             next_frame = next_sample_time(frame_every, simulation.time(), 1e-9 * frame_every);
         }

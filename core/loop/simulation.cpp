@@ -124,8 +124,6 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         boundary_origins_.emplace_back();
         boundaries_.push_back(
             create_at<BoundaryCondition>(scene, pointer, context, boundary_origins_.back()));
-        boundary_labels_.push_back(pointer + " (" + s["boundaries"][b]["type"].get<std::string>() +
-                                   ")");
         BoundaryCondition& condition = *boundaries_.back();
         const CallSite setup = CallSite::setup("set-up", &scene.source);
         call_plugin(boundary_origins_.back(), setup, [&] { condition.setup(particles_, domain_); });

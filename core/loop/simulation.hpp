@@ -117,6 +117,10 @@ class Simulation {
     // Pressure from density through the eos, which must return a finite
     // pressure for every point; a fault is reported as the eos's at `site`.
     void update_pressure_checked(const CallSite& site);
+    // "/boundaries/1 (inflow)": how checkpoints name a boundary condition.
+    std::string boundary_label(std::size_t k) const {
+        return boundary_origins_[k].pointer + " (" + boundary_origins_[k].type + ")";
+    }
     // The site of a plugin call in `phase` of the step being run.
     CallSite site(const char* phase) const { return CallSite::run(phase, step_, time_); }
     void add_box_points(const SceneSource& source, const Json& box, Kind kind,
@@ -143,9 +147,8 @@ class Simulation {
     Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
     std::optional<FluidModel> fluid_;
     std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
-    std::vector<std::string> boundary_labels_;  // "/boundaries/1 (inflow)", kept in checkpoints
-    std::vector<PluginOrigin> boundary_origins_;
-    PointLedger ledger_;  // the boundaries' running point balance
+    std::vector<PluginOrigin> boundary_origins_;  // who each is, for messages and checkpoints
+    PointLedger ledger_;                          // the boundaries' running point balance
     std::vector<RigidBody> bodies_;
     std::vector<std::string> phases_;
     CellList cells_;

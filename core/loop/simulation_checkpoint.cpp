@@ -118,7 +118,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
     }
     h["boundaries"] = Json::array();
     for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        h["boundaries"].push_back({{"label", boundary_labels_[k]},
+        h["boundaries"].push_back({{"label", boundary_label(k)},
                                    {"state", state_of(*boundaries_[k], boundary_origins_[k])}});
     if (!run.is_null())
         h["run"] = run;
@@ -175,10 +175,10 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
             throw refuse("it has " + std::to_string(boundaries.size()) +
                          " boundary conditions, the scene " + std::to_string(boundaries_.size()));
         for (std::size_t k = 0; k < boundaries_.size(); ++k)
-            if (boundaries[k].at("label").get<std::string>() != boundary_labels_[k])
+            if (boundaries[k].at("label").get<std::string>() != boundary_label(k))
                 throw refuse("boundary condition " + std::to_string(k) + " is " +
                              boundaries[k]["label"].get<std::string>() + " there, " +
-                             boundary_labels_[k] + " here");
+                             boundary_label(k) + " here");
 
         const std::size_t n = h.at("points").get<std::size_t>();
         const auto kinds_raw = values_of<std::uint8_t>(c.blob("kinds"), n, "kinds");

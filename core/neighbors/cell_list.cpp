@@ -123,24 +123,16 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
 }
 
 // The store has just been put into cell_order(): point k of the new order is
-// the one that sat at sorted_[k]. The bins are unchanged; only the numbering
-// follows, exactly as a fresh build() would find it (a cell's points keep
-// their order), at a fraction of its cost.
+// the one that sat at sorted_[k]. The bins and the cell-ordered positions are
+// unchanged, and a cell's points keep their order, so the numbering becomes
+// the identity, exactly as a fresh build() would find it.
 void CellList::follow_cell_order() {
-    const std::size_t n = sorted_.size();
-    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
-    fill_.resize(n);  // scratch: the old cell numbers, in the new order
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < count; ++k)
-        fill_[static_cast<std::size_t>(k)] = cell_of_[sorted_[static_cast<std::size_t>(k)]];
-    std::swap(fill_, cell_of_);
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(sorted_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
         sorted_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(k);
         rank_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(k);
     }
-    for (int d = 0; d < 3; ++d)
-        wrapped_[d] = sorted_position_[d];
 }
 
 int CellList::runs_around(std::size_t i, Run* runs) const {

@@ -85,12 +85,12 @@ class CellList {
     std::array<double, 3> origin_{0, 0, 0}, edge_{0, 0, 0}, inverse_edge_{0, 0, 0},
         period_{0, 0, 0};
     std::array<bool, 3> periodic_{false, false, false};
-    std::vector<std::uint32_t> cell_of_;          // per point
+    std::vector<std::uint32_t> cell_of_;          // scratch of build(): each point's cell
     std::vector<std::uint32_t> cell_start_;       // per cell, into sorted_
     std::vector<std::uint32_t> sorted_;           // point indices ordered by cell
     std::vector<std::uint32_t> rank_;             // per point, its place in sorted_
     std::vector<std::uint32_t> fill_;             // scratch of build(), kept to avoid allocating
-    std::array<std::vector<double>, 3> wrapped_;  // positions wrapped into periodic axes
+    std::array<std::vector<double>, 3> wrapped_;  // scratch of build(): positions wrapped
     std::array<std::vector<double>, 3> sorted_position_;  // the same in cell order
 };
 

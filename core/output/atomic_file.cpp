@@ -1,5 +1,8 @@
 #include "output/atomic_file.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -53,6 +56,15 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
     if (ec)
         throw RunError("cannot rename " + temporary.string() + " to " + file.string() + ": " +
                        ec.message());
+}
+
+std::optional<std::string> read_whole_file(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        return std::nullopt;
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return std::move(bytes).str();
 }
 
 }  // namespace swell

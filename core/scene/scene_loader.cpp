@@ -1,9 +1,8 @@
 #include "scene/scene_loader.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <vector>
 
+#include "output/atomic_file.hpp"
 #include "scene/scene_spec.hpp"
 #include "scene/scene_validator.hpp"
 
@@ -237,12 +236,10 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
 }
 
 LoadedScene load_scene(const std::string& file, const std::vector<SetOverride>& overrides) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
+    const std::optional<std::string> text = read_whole_file(file);
+    if (!text)
         throw InputError("cannot read scene " + file + ": no such file or not readable");
-    std::stringstream text;
-    text << in.rdbuf();
-    return load_scene_text(file, text.str(), overrides);
+    return load_scene_text(file, *text, overrides);
 }
 
 }  // namespace swell

@@ -1,17 +1,11 @@
 #include "sweep/sweep_runner.hpp"
 
-#include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
-
-#include <fstream>
-#include <sstream>
-
 #include "errors.hpp"
 #include "loop/interruption.hpp"
 #include "loop/run_folder.hpp"
 #include "loop/runner.hpp"
 #include "output/atomic_file.hpp"
+#include "output/run_log.hpp"
 
 namespace swell {
 
@@ -19,26 +13,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::shared_ptr<spdlog::logger> make_logger(const fs::path& log_file) {
-    auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    console->set_pattern("%^%l%$: sweep: %v");
-    auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file.string(),
-                                                                    /*truncate=*/false);
-    file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] %l: %v");
-    auto logger = std::make_shared<spdlog::logger>("sweep", spdlog::sinks_init_list{console, file});
-    logger->set_level(spdlog::level::info);
-    logger->flush_on(spdlog::level::info);
-    return logger;
-}
-
 // The resolved scene a member folder holds, or null when it holds none.
 Json folder_scene(const fs::path& folder) {
-    std::ifstream in(folder / run_folder::resolved_scene, std::ios::binary);
-    if (!in)
+    const std::optional<std::string> text = read_whole_file(folder / run_folder::resolved_scene);
+    if (!text)
         return Json();
-    std::stringstream text;
-    text << in.rdbuf();
-    return Json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+    return Json::parse(*text, nullptr, /*allow_exceptions=*/false);
 }
 
 Json overrides_json(const SweepMember& m) {
@@ -86,7 +66,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     if (ec)
         throw InputError("cannot create sweep folder " + result.folder.string() + ": " +
                          ec.message());
-    auto log = make_logger(result.folder / "sweep_log.txt");
+    auto log = make_run_log("sweep", result.folder / "sweep_log.txt", "sweep: ", /*append=*/true);
     log->info("sweep {} over {}: {} members into {}", spec.file.string(), spec.scene.string(),
               spec.members.size(), result.folder.string());
 

@@ -2,10 +2,9 @@
 
 #include <cctype>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "output/atomic_file.hpp"
 #include "scene/scene_source.hpp"
 
 namespace swell {
@@ -208,12 +207,10 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
 }
 
 SweepSpec load_sweep(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
+    const std::optional<std::string> text = read_whole_file(file);
+    if (!text)
         throw InputError("cannot read sweep " + file + ": no such file or not readable");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse_sweep(file, text.str());
+    return parse_sweep(file, *text);
 }
 
 }  // namespace swell
