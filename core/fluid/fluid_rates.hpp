@@ -35,6 +35,11 @@ struct ArtificialViscosity {
 struct PairTerms {
     std::vector<double> pressure_over_density2;
     std::vector<double> mass_over_density;
+    // F(r_ij) = W'(r)/r for every pair of a fluid row, numbered as
+    // NeighbourList::first_pair(): the forces pass evaluates the kernel, and
+    // continuity, over the same pairs at the same positions, reads it back
+    // (the kernel table's two gathers and a square root per pair, once).
+    std::vector<double> gradient_factor;
 };
 
 // Pass 1, for every fluid point i:
@@ -45,7 +50,8 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
                            const KernelTable& kernel, const Eigen::Vector3d& gravity,
                            const ArtificialViscosity& viscosity, PairTerms& terms);
 
-// Pass 2, for every fluid and wall point i:
+// Pass 2 (after pass 1 of the same step, whose F(r) it reads from terms),
+// for every fluid and wall point i:
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij
 // with u the velocities in "velocity_half". Wall points get a density rate too
 // (their pressure then holds the fluid back: dynamic boundary conditions).

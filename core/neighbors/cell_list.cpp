@@ -226,14 +226,17 @@ int CellList::runs_around(std::size_t i, Run* runs) const {
 // between candidates), then a branch-free compaction (every index is written,
 // and the write position moves on only for a neighbour).
 template <int Dimension>
-void CellList::append_from_runs(std::size_t i, const Run* runs, int count,
-                                std::vector<std::uint32_t>& out) const {
+std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
+                                      std::vector<std::uint32_t>& storage, std::size_t used) const {
     std::size_t candidates = 0;
     for (int r = 0; r < count; ++r)
         candidates += runs[r].end - runs[r].begin;
-    std::size_t used = out.size();
-    out.resize(used + candidates);
-    std::uint32_t* o = out.data();
+    // Room for every candidate and one vector's overshoot. The storage only
+    // grows (doubling), so that a step's search does not clear and refill it.
+    const std::size_t room = used + candidates + write_slack;
+    if (storage.size() < room)
+        storage.resize(std::max(room, 2 * storage.size()));
+    std::uint32_t* o = storage.data();
     const double* xs = sorted_position_[0].data();
     const double* ys = sorted_position_[1].data();
     const double* zs = sorted_position_[2].data();
@@ -265,8 +268,11 @@ void CellList::append_from_runs(std::size_t i, const Run* runs, int count,
             __mmask8 near = _mm512_mask_cmp_pd_mask(in_run, r2, vr2, _CMP_LT_OQ);
             if (self_rank >= first && self_rank < first + 8)
                 near = static_cast<__mmask8>(near & ~(1u << (self_rank - first)));
+            // Packed in a register and stored whole (the storage has the slack):
+            // a compress straight to memory is several times slower.
             const __m256i index = _mm256_maskz_loadu_epi32(in_run, sorted_.data() + first);
-            _mm256_mask_compressstoreu_epi32(o + used, near, index);
+            _mm256_storeu_si256(reinterpret_cast<__m256i*>(o + used),
+                                _mm256_maskz_compress_epi32(near, index));
             used += static_cast<std::size_t>(__builtin_popcount(near));
         }
     }
@@ -301,16 +307,20 @@ void CellList::append_from_runs(std::size_t i, const Run* runs, int count,
         }
     }
 #endif
-    out.resize(used);
+    return used;
 }
 
-void CellList::append_neighbours(std::size_t i, std::vector<std::uint32_t>& out) const {
+std::size_t CellList::write_neighbours(std::size_t i, std::vector<std::uint32_t>& storage,
+                                       std::size_t used) const {
     Run runs[27];
     const int count = runs_around(i, runs);
     if (dimension_ == 3)
-        append_from_runs<3>(i, runs, count, out);
-    else
-        append_from_runs<2>(i, runs, count, out);
+        return write_from_runs<3>(i, runs, count, storage, used);
+    return write_from_runs<2>(i, runs, count, storage, used);
+}
+
+void CellList::append_neighbours(std::size_t i, std::vector<std::uint32_t>& out) const {
+    out.resize(write_neighbours(i, out, out.size()));
 }
 
 }  // namespace swell

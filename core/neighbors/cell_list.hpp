@@ -47,6 +47,13 @@ class CellList {
     // build and the next move of the points.
     void append_neighbours(std::size_t i, std::vector<std::uint32_t>& out) const;
 
+    // The same into `storage`, of which the first `used` entries are kept and
+    // the rest is scratch (its size is a capacity, grown as needed, never
+    // shrunk): returns the new count of entries in use. What the search loop
+    // calls, so that a buffer reused every step is not cleared and refilled.
+    std::size_t write_neighbours(std::size_t i, std::vector<std::uint32_t>& storage,
+                                 std::size_t used) const;
+
     // The points in cell order: the permutation that makes the store's memory
     // follow space (ParticleStore::permute), so neighbours sit close in memory.
     const std::vector<std::uint32_t>& cell_order() const { return sorted_; }
@@ -76,8 +83,11 @@ class CellList {
     // The runs around point i; returns how many (at most 27).
     int runs_around(std::size_t i, Run* runs) const;
     template <int Dimension>
-    void append_from_runs(std::size_t i, const Run* runs, int count,
-                          std::vector<std::uint32_t>& out) const;
+    std::size_t write_from_runs(std::size_t i, const Run* runs, int count,
+                                std::vector<std::uint32_t>& storage, std::size_t used) const;
+    // Entries past the last neighbour that a search may write (a whole vector
+    // of indices is stored where only some are neighbours).
+    static constexpr std::size_t write_slack = 16;
 
     int dimension_ = 3;
     double radius_ = 0, radius2_ = 0;

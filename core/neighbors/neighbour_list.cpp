@@ -16,6 +16,7 @@ void NeighbourList::build(const CellList& cells, const ParticleStore& particles,
     image_ = cells.image();
     row_.resize(n);
     length_.resize(n);
+    first_pair_.resize(n);
     const std::size_t blocks = (n + block_size - 1) / block_size;
     if (block_buffers_.size() < blocks)
         block_buffers_.resize(blocks);
@@ -27,23 +28,30 @@ void NeighbourList::build(const CellList& cells, const ParticleStore& particles,
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : pairs)
     for (std::ptrdiff_t b = 0; b < block_count; ++b) {
         std::vector<std::uint32_t>& buffer = block_buffers_[static_cast<std::size_t>(b)];
-        buffer.clear();
         const std::size_t first = static_cast<std::size_t>(b) * block_size;
         const std::size_t last = std::min(n, first + block_size);
+        std::size_t used = 0;  // the buffer's size is its capacity: past `used` is scratch
         for (std::size_t i = first; i < last; ++i) {
-            const std::size_t before = buffer.size();
+            const std::size_t before = used;
             if (rows[static_cast<int>(kind[i])])
-                cells.append_neighbours(i, buffer);
-            length_[i] = static_cast<std::uint32_t>(buffer.size() - before);
+                used = cells.write_neighbours(i, buffer, used);
+            length_[i] = static_cast<std::uint32_t>(used - before);
         }
         const std::uint32_t* start = buffer.data();
         for (std::size_t i = first; i < last; ++i) {
             row_[i] = start;
             start += length_[i];
         }
-        pairs += buffer.size();
+        pairs += used;
     }
     pairs_ = pairs;
+
+    // Rows are numbered in point order; a short serial pass (one add per point).
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        first_pair_[i] = next;
+        next += length_[i];
+    }
 }
 
 }  // namespace swell

@@ -32,6 +32,12 @@ class NeighbourList {
 
     // Pairs (i, j) listed, each pair counted once per row it is in.
     std::size_t pair_count() const { return pairs_; }
+
+    // The place of point i's first pair in one numbering of all listed pairs,
+    // row after row (0 to pair_count()): where a pair loop keeps a value per
+    // pair for a later loop of the same step (pair k of row i is at
+    // first_pair(i) + k).
+    std::size_t first_pair(std::size_t i) const { return first_pair_[i]; }
     const MinimumImage& image() const { return image_; }
 
   private:
@@ -40,6 +46,7 @@ class NeighbourList {
     // points of 120 neighbours would move 50 MB a step.
     std::vector<const std::uint32_t*> row_;  // per point, its first neighbour
     std::vector<std::uint32_t> length_;      // per point, how many
+    std::vector<std::size_t> first_pair_;    // per point, see first_pair()
     std::vector<std::vector<std::uint32_t>> block_buffers_;
     std::size_t pairs_ = 0;
     MinimumImage image_;
