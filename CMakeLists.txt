@@ -14,6 +14,7 @@ option(SWELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SWELL_WERROR "Treat warnings as errors" OFF)
 option(SWELL_FUZZ "Build the libFuzzer harnesses too (clang only; see tools/fuzz.sh)" OFF)
 option(SWELL_NATIVE "Compile the core's hot loops for this machine's CPU (-march=native)" ON)
+set(SWELL_HOT_LOOP_FLAGS "" CACHE STRING "More compiler options for the hot-loop files, with SWELL_NATIVE (for measuring code generation choices)")
 option(SWELL_VALIDATION_TESTS "Build the validation tests (physics at full scale; the sanitizer builds skip them)" ON)
 option(SWELL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks when the library is there" ON)
 option(SWELL_TSAN "Build with ThreadSanitizer for the threaded tests (clang and its libomp; ctest -L threaded)" OFF)

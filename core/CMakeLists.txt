@@ -68,8 +68,17 @@ if(SWELL_NATIVE)
   # then runs only on CPUs like the one that built it. Only the hot-loop files:
   # Eigen's alignment of its 2- and 4-vectors follows the instruction set, and
   # the rest of the core shares such types with plugins built without it.
+  set(hot_loop_flags -march=native)
+  # GCC 12 tunes -march=native to emulate the pair loops' gathers with single
+  # loads (slow gathers on some Intel parts); on the development machine the
+  # gather instructions make the forces pass 20% faster (docs/performance.md).
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mtune-ctrl=use_gather SWELL_COMPILER_HAS_USE_GATHER)
+  if(SWELL_COMPILER_HAS_USE_GATHER AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND hot_loop_flags -mtune-ctrl=use_gather)
+  endif()
   set_source_files_properties(neighbors/cell_list.cpp neighbors/neighbour_list.cpp
-    fluid/fluid_rates.cpp PROPERTIES COMPILE_OPTIONS -march=native)
+    fluid/fluid_rates.cpp PROPERTIES COMPILE_OPTIONS "${hot_loop_flags};${SWELL_HOT_LOOP_FLAGS}")
 endif()
 
 add_executable(swell cli/main.cpp)
