@@ -172,17 +172,25 @@ std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& rem
     // Points before the first removed one stay where they are. With the store
     // in cell order, the points boundaries remove (past a face) sit together,
     // often near the end, so this skips most of every column.
+    std::vector<std::size_t> source;  // the kept points from `first` on, in order
+    source.reserve(kept - first);
+    for (std::size_t i = first; i < n; ++i)
+        if (!drop[i])
+            source.push_back(i);
     auto compact = [&](auto& values) {
-        std::size_t out = first;
-        for (std::size_t i = first; i < n; ++i)
-            if (!drop[i])
-                values[out++] = values[i];
+        for (std::size_t k = 0; k < source.size(); ++k)  // source[k] >= first + k: in place
+            values[first + k] = values[source[k]];
         values.resize(kept);
     };
     compact(kind_);
     compact(id_);
+    // One column per thread at a time: the columns are independent.
+    std::vector<std::vector<double>*> columns;
     for (auto& [name, col] : columns_)
-        compact(col.values);
+        columns.push_back(&col.values);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(columns.size()); ++c)
+        compact(*columns[static_cast<std::size_t>(c)]);
     return n - kept;
 }
 
@@ -198,8 +206,12 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     };
     apply(kind_);
     apply(id_);
+    std::vector<std::vector<double>*> columns;
     for (auto& [name, col] : columns_)
-        apply(col.values);
+        columns.push_back(&col.values);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(columns.size()); ++c)
+        apply(*columns[static_cast<std::size_t>(c)]);
 }
 
 std::size_t ParticleStore::count(Kind kind) const {
