@@ -173,6 +173,14 @@ int CellList::runs_around(std::size_t i, Run* runs) const {
         return true;
     };
 
+    // The x cells within one radius, the same for every row: cutting each row
+    // to the sphere's chord there would test fewer candidates, but its square
+    // root and two roundings per row cost more than the tests they save.
+    const int x_lo =
+        static_cast<int>(std::floor((xi[0] - radius_ - origin_[0]) * inverse_edge_[0]));
+    const int x_hi =
+        static_cast<int>(std::floor((xi[0] + radius_ - origin_[0]) * inverse_edge_[0]));
+
     int count = 0;
     const int reach_z = dimension_ == 3 ? 1 : 0;
     for (int oz = -reach_z; oz <= reach_z; ++oz) {
@@ -191,10 +199,7 @@ int CellList::runs_around(std::size_t i, Run* runs) const {
             if (!wrap(1, cy, shift_y))
                 continue;
             const std::size_t row = (static_cast<std::size_t>(cz) * cells_[1] + cy) * cells_[0];
-            // The x cells the sphere reaches in this row.
-            const double half = std::sqrt(rest);
-            int lo = static_cast<int>(std::floor((xi[0] - half - origin_[0]) * inverse_edge_[0]));
-            int hi = static_cast<int>(std::floor((xi[0] + half - origin_[0]) * inverse_edge_[0]));
+            int lo = x_lo, hi = x_hi;
             auto add = [&](int first, int last, double shift_x) {
                 runs[count++] = {cell_start_[row + first],
                                  cell_start_[row + last + 1],

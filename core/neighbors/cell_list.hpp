@@ -4,10 +4,12 @@
 //
 // Cells are one radius deep along y and z but a quarter radius along x, and
 // numbered with x fastest. The cells of a row along x are then one contiguous
-// run of the cell order, and a search cuts each of the 9 rows around a point
-// (3 in 2D) to the x range the sphere of the radius can reach in that row:
-// about half the candidates of the classic 27 cells of one radius, most of
-// which lie outside the support. Positions are copied in cell order, so the
+// run of the cell order, and a search cuts the 9 rows around a point (3 in
+// 2D) to the x cells within one radius of it, skipping rows the sphere of the
+// radius does not reach: about 60% of the candidates of the classic 27 cells
+// of one radius, most of which lie outside the support. (Cutting each row to
+// the sphere's chord there tests fewer, but its root and roundings per row
+// cost more than they save.) Positions are copied in cell order, so the
 // distance tests read memory in sequence.
 #pragma once
 
