@@ -6,7 +6,7 @@
 // numbered with x fastest. The cells of a row along x are then one contiguous
 // run of the cell order, and a search cuts the 9 rows around a point (3 in
 // 2D) to the x cells within one radius of it, skipping rows the sphere of the
-// radius does not reach: about 60% of the candidates of the classic 27 cells
+// radius does not reach: about 70% of the candidates of the classic 27 cells
 // of one radius, most of which lie outside the support. (Cutting each row to
 // the sphere's chord there tests fewer, but its root and roundings per row
 // cost more than they save.) Positions are copied in cell order, so the
