@@ -343,3 +343,36 @@ TEST(CellList, FollowingTheCellOrderEqualsRebuilding) {
         EXPECT_EQ(cells.cell_order(), rebuilt.cell_order());
     }
 }
+
+// The neighbour list keeps its buffers between steps and treats what lies past
+// a block's rows as scratch: a second build over a store with fewer pairs must
+// list exactly its pairs (nothing left over from the first), and the pairs'
+// numbering (first_pair, where the forces pass leaves F(r) for continuity) must
+// run row after row without gaps.
+TEST(NeighbourList, ReusedBuffersHoldOnlyTheLatestPairsNumberedRowAfterRow) {
+    const Domain domain = box(3);
+    const double radius = 0.12;
+    const ParticleStore dense = random_points(domain, 4000, 7);
+    const ParticleStore sparse = random_points(domain, 1500, 8);
+    CellList cells;
+    swell::NeighbourList list;
+    std::array<bool, swell::kind_count> rows{};
+    rows.fill(true);
+    cells.build(dense, domain, radius);
+    list.build(cells, dense, rows);
+    const std::size_t dense_pairs = list.pair_count();
+    cells.build(sparse, domain, radius);
+    list.build(cells, sparse, rows);
+    ASSERT_LT(list.pair_count(), dense_pairs);
+
+    const NeighbourMap expected = brute_force(sparse, domain, radius);
+    ASSERT_EQ(list.pair_count(), expected.size());
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < sparse.size(); ++i) {
+        EXPECT_EQ(list.first_pair(i), next) << "point " << i;
+        for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it)
+            EXPECT_TRUE(expected.count({i, *it})) << "pair (" << i << ", " << *it << ")";
+        next += static_cast<std::size_t>(list.end(i) - list.begin(i));
+    }
+    EXPECT_EQ(next, list.pair_count());
+}
