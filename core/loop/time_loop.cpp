@@ -2,6 +2,7 @@
 // algorithm (design.md, "One step of the time loop"); each phase is a named
 // member function below, timed under its name. A phase whose physics the scene
 // does not name returns at once.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -69,16 +70,15 @@ struct KindCounts {
     std::int64_t fluid = 0, ghosts = 0, others = 0;
 };
 KindCounts count_kinds(const ParticleStore& particles) {
-    KindCounts c;
     const Kind* kind = particles.kind();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (kind[i] == Kind::Fluid)
-            ++c.fluid;
-        else if (kind[i] == Kind::Ghost)
-            ++c.ghosts;
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+    std::int64_t fluid = 0, ghosts = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fluid, ghosts)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        fluid += kind[i] == Kind::Fluid ? 1 : 0;
+        ghosts += kind[i] == Kind::Ghost ? 1 : 0;
     }
-    c.others = static_cast<std::int64_t>(particles.size()) - c.fluid - c.ghosts;
-    return c;
+    return {fluid, ghosts, static_cast<std::int64_t>(n) - fluid - ghosts};
 }
 }  // namespace
 
@@ -335,7 +335,32 @@ void Simulation::check_health() {
         throw RunError(m.str());
     };
 
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
+    // Every point is healthy in almost every step: the threads look for the
+    // first point that is not, and the serial loop below, from there, says why.
+    auto healthy = [&](std::size_t i) {
+        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
+            return true;
+        bool finite = std::isfinite(rho[i]);
+        for (int d = 0; d < dim; ++d)
+            finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
+        const double ratio = rho[i] / rho0;
+        bool inside = true;
+        if (!domain_open_ && kind[i] == Kind::Fluid && finite) {
+            Eigen::Vector3d p = Eigen::Vector3d::Zero();
+            for (int d = 0; d < dim; ++d)
+                p[d] = x.c[d][i];
+            inside = domain_.contains(p);
+        }
+        return finite && ratio <= max_density_ratio_ && ratio >= min_density_ratio_ && inside;
+    };
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
+    std::ptrdiff_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        if (!healthy(static_cast<std::size_t>(i)))
+            first_bad = std::min(first_bad, i);
+
+    for (std::size_t i = static_cast<std::size_t>(first_bad); i < particles_.size(); ++i) {
         if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
             continue;
         bool finite = std::isfinite(rho[i]);
