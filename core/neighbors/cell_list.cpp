@@ -181,46 +181,59 @@ int CellList::runs_around(std::size_t i, Run* runs) const {
     const int x_hi =
         static_cast<int>(std::floor((xi[0] + radius_ - origin_[0]) * inverse_edge_[0]));
 
+    // The three slabs of cells on y and on z around the point, and the x
+    // parts of a row (one, or up to three across a periodic end): worked out
+    // once, not for each of the 9 rows.
+    struct Slab {
+        bool used;
+        int cell;
+        double gap2, shift;
+    };
+    Slab slabs[2][3];
+    for (int axis = 1; axis <= 2; ++axis)
+        for (int o = -1; o <= 1; ++o) {
+            Slab& slab = slabs[axis - 1][o + 1];
+            const bool on_axis = axis < dimension_ || o == 0;  // 2D: the one z slab
+            const double g = axis < dimension_ ? gap(axis, ci[axis] + o) : 0.0;
+            slab.cell = ci[axis] + o;
+            slab.gap2 = g * g;
+            slab.used = on_axis && wrap(axis, slab.cell, slab.shift);
+        }
+    struct Part {
+        int first, last;
+        double shift;
+    };
+    Part parts[3];
+    int part_count = 0;
+    if (!periodic_[0]) {
+        const int lo = std::max(x_lo, 0), hi = std::min(x_hi, cells_[0] - 1);
+        if (lo <= hi)
+            parts[part_count++] = {lo, hi, 0.0};
+    } else {
+        // The part below 0 and the part past the end are the other end of the
+        // row, seen through the period (2 radii and a cell are less than a
+        // period of 3 radii, so the parts never overlap).
+        if (x_lo < 0)
+            parts[part_count++] = {x_lo + cells_[0], cells_[0] - 1, period_[0]};
+        if (std::max(x_lo, 0) <= std::min(x_hi, cells_[0] - 1))
+            parts[part_count++] = {std::max(x_lo, 0), std::min(x_hi, cells_[0] - 1), 0.0};
+        if (x_hi >= cells_[0])
+            parts[part_count++] = {0, x_hi - cells_[0], -period_[0]};
+    }
+
     int count = 0;
-    const int reach_z = dimension_ == 3 ? 1 : 0;
-    for (int oz = -reach_z; oz <= reach_z; ++oz) {
-        const double gz = dimension_ == 3 ? gap(2, ci[2] + oz) : 0.0;
-        int cz = ci[2] + oz;
-        double shift_z = 0;
-        if (!wrap(2, cz, shift_z))
+    for (const Slab& z : slabs[1]) {
+        if (!z.used)
             continue;
-        for (int oy = -1; oy <= 1; ++oy) {
-            const double gy = gap(1, ci[1] + oy);
-            const double rest = reach2 - gy * gy - gz * gz;
-            if (rest <= 0)
-                continue;  // the whole row is out of reach
-            int cy = ci[1] + oy;
-            double shift_y = 0;
-            if (!wrap(1, cy, shift_y))
-                continue;
-            const std::size_t row = (static_cast<std::size_t>(cz) * cells_[1] + cy) * cells_[0];
-            int lo = x_lo, hi = x_hi;
-            auto add = [&](int first, int last, double shift_x) {
-                runs[count++] = {cell_start_[row + first],
-                                 cell_start_[row + last + 1],
-                                 {shift_x, shift_y, shift_z}};
-            };
-            if (!periodic_[0]) {
-                lo = std::max(lo, 0);
-                hi = std::min(hi, cells_[0] - 1);
-                if (lo <= hi)
-                    add(lo, hi, 0.0);
-                continue;
-            }
-            // Periodic x: the part below 0 and the part past the end are the
-            // other end of the row, seen through the period (2 radii and a cell
-            // are less than a period of 3 radii, so the parts never overlap).
-            if (lo < 0)
-                add(lo + cells_[0], cells_[0] - 1, period_[0]);
-            if (std::max(lo, 0) <= std::min(hi, cells_[0] - 1))
-                add(std::max(lo, 0), std::min(hi, cells_[0] - 1), 0.0);
-            if (hi >= cells_[0])
-                add(0, hi - cells_[0], -period_[0]);
+        for (const Slab& y : slabs[0]) {
+            if (!y.used || reach2 - y.gap2 - z.gap2 <= 0)
+                continue;  // off a closed end, or the whole row is out of reach
+            const std::size_t row =
+                (static_cast<std::size_t>(z.cell) * cells_[1] + y.cell) * cells_[0];
+            for (int p = 0; p < part_count; ++p)
+                runs[count++] = {cell_start_[row + parts[p].first],
+                                 cell_start_[row + parts[p].last + 1],
+                                 {parts[p].shift, y.shift, z.shift}};
         }
     }
     return count;
