@@ -335,56 +335,66 @@ void Simulation::check_health() {
         throw RunError(m.str());
     };
 
-    // Every point is healthy in almost every step: the threads look for the
-    // first point that is not, and the serial loop below, from there, says why.
-    auto healthy = [&](std::size_t i) {
+    // What, if anything, is wrong with point i, in the order the checks are reported.
+    enum class Problem { none, not_finite, too_dense, too_light, outside };
+    auto problem = [&](std::size_t i) {
         if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
-            return true;
-        bool finite = std::isfinite(rho[i]);
-        for (int d = 0; d < dim; ++d)
-            finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
-        const double ratio = rho[i] / rho0;
-        bool inside = true;
-        if (!domain_open_ && kind[i] == Kind::Fluid && finite) {
-            Eigen::Vector3d p = Eigen::Vector3d::Zero();
-            for (int d = 0; d < dim; ++d)
-                p[d] = x.c[d][i];
-            inside = domain_.contains(p);
-        }
-        return finite && ratio <= max_density_ratio_ && ratio >= min_density_ratio_ && inside;
-    };
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
-    std::ptrdiff_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-        if (!healthy(static_cast<std::size_t>(i)))
-            first_bad = std::min(first_bad, i);
-
-    for (std::size_t i = static_cast<std::size_t>(first_bad); i < particles_.size(); ++i) {
-        if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
-            continue;
+            return Problem::none;
         bool finite = std::isfinite(rho[i]);
         for (int d = 0; d < dim; ++d)
             finite = finite && std::isfinite(x.c[d][i]) && std::isfinite(u.c[d][i]);
         if (!finite)
-            fail(i, "position, velocity or density is not finite (NaN or Inf)");
+            return Problem::not_finite;
         const double ratio = rho[i] / rho0;
         if (ratio > max_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() +
-                        " above /checks/max_density_ratio " + Json(max_density_ratio_).dump());
+            return Problem::too_dense;
         if (ratio < min_density_ratio_)
-            fail(i, "density ratio rho/rho0 = " + Json(ratio).dump() +
-                        " below /checks/min_density_ratio " + Json(min_density_ratio_).dump());
+            return Problem::too_light;
         if (!domain_open_ && kind[i] == Kind::Fluid) {
             Eigen::Vector3d p = Eigen::Vector3d::Zero();
             for (int d = 0; d < dim; ++d)
                 p[d] = x.c[d][i];
             if (!domain_.contains(p))
-                fail(i,
-                     "the point left the closed domain (no boundary condition of the scene lets "
-                     "points out)");
+                return Problem::outside;
         }
+        return Problem::none;
+    };
+
+    // Every point is healthy in almost every step: the threads only look for
+    // the first one that is not (the same point whatever their number).
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
+    std::ptrdiff_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        if (problem(static_cast<std::size_t>(i)) != Problem::none)
+            first_bad = std::min(first_bad, i);
+    if (first_bad == n)
+        return;
+
+    const std::size_t i = static_cast<std::size_t>(first_bad);
+    const double ratio = rho[i] / rho0;
+    std::string what;
+    switch (problem(i)) {
+        case Problem::not_finite:
+            what = "position, velocity or density is not finite (NaN or Inf)";
+            break;
+        case Problem::too_dense:
+            what = "density ratio rho/rho0 = " + Json(ratio).dump() +
+                   " above /checks/max_density_ratio " + Json(max_density_ratio_).dump();
+            break;
+        case Problem::too_light:
+            what = "density ratio rho/rho0 = " + Json(ratio).dump() +
+                   " below /checks/min_density_ratio " + Json(min_density_ratio_).dump();
+            break;
+        case Problem::outside:
+            what =
+                "the point left the closed domain (no boundary condition of the scene lets points "
+                "out)";
+            break;
+        case Problem::none:
+            break;
     }
+    fail(i, what);
 }
 
 }  // namespace swell
