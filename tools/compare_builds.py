@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Compares the speed of two or more builds of swell on one bench, interleaved.
+
+The development machine is shared: its speed wanders by tens of per cent
+within minutes, so a speed-up is only believable as a ratio of runs made
+alternately, A B A B ..., in one session. This runs `swell bench` with each
+build in turn and prints, per build, every run's particle-steps per second,
+their median and best, the median share of each phase, and the ratio of each
+build's median to the first build's.
+
+    tools/compare_builds.py --build OLD/bin/swell --build build/bin/swell \\
+        --threads 2 --runs 10 -- scenes/surfing/surfing.json \\
+        --from R/final.checkpoint --steps 60 --warmup 10
+
+A build of an older commit for comparison: `git worktree add /tmp/old REV`,
+then `cmake -S /tmp/old -B /tmp/old-build -G Ninja -DSWELL_BUILD_TESTS=OFF`
+and `cmake --build /tmp/old-build` (each build finds its plugins by its own
+absolute paths, so the two never mix).
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+
+def bench(binary, threads, arguments):
+    """One `swell bench` run: (particle-steps per second, {phase: share %})."""
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    done = subprocess.run([binary, "bench"] + arguments, env=env, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"{binary} bench failed ({done.returncode}):\n{done.stderr.strip()}")
+    speed, shares = None, {}
+    for line in done.stdout.splitlines():
+        m = re.match(r"particle-steps per second\s+([0-9.e+-]+)", line)
+        if m:
+            speed = float(m.group(1))
+        m = re.match(r"\s{2}(\S.*?)\s+[0-9.]+ s\s+([0-9.]+)%", line)
+        if m:
+            shares[m.group(1)] = float(m.group(2))
+    if speed is None:
+        sys.exit(f"{binary} bench printed no particle-steps per second:\n{done.stdout}")
+    return speed, shares
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--build", action="append", required=True,
+                        help="a swell executable; give two or more, the first is the reference")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--runs", type=int, default=6, help="runs of each build")
+    parser.add_argument("bench", nargs=argparse.REMAINDER,
+                        help="after --: the scene and the arguments of swell bench")
+    args = parser.parse_args()
+    arguments = args.bench[1:] if args.bench[:1] == ["--"] else args.bench
+    if len(args.build) < 2 or not arguments:
+        parser.error("give at least two --build and, after --, the bench's scene")
+
+    speeds = {b: [] for b in args.build}
+    shares = {b: {} for b in args.build}
+    for _ in range(args.runs):
+        for b in args.build:
+            speed, phase_shares = bench(b, args.threads, arguments)
+            speeds[b].append(speed)
+            for phase, share in phase_shares.items():
+                shares[b].setdefault(phase, []).append(share)
+
+    reference = statistics.median(speeds[args.build[0]])
+    print(f"{args.runs} runs of each build, interleaved, {args.threads} threads: "
+          f"swell bench {' '.join(arguments)}")
+    for b in args.build:
+        runs = sorted(speeds[b])
+        median = statistics.median(runs)
+        print(f"{b}\n  particle-steps/s: median {median:.3g}, best {runs[-1]:.3g}, "
+              f"ratio of medians {median / reference:.2f}; runs {' '.join(f'{s:.3g}' for s in runs)}")
+        typical = sorted(((statistics.median(v), p) for p, v in shares[b].items()), reverse=True)
+        print("  phase shares (medians): " +
+              ", ".join(f"{p} {s:.0f}%" for s, p in typical if s >= 1))
+
+
+if __name__ == "__main__":
+    main()
