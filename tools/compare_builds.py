@@ -18,30 +18,24 @@ and `cmake --build /tmp/old-build` (each build finds its plugins by its own
 absolute paths, so the two never mix).
 """
 import argparse
+import json
 import os
-import re
 import statistics
 import subprocess
 import sys
 
 
 def bench(binary, threads, arguments):
-    """One `swell bench` run: (particle-steps per second, {phase: share %})."""
+    """One `swell bench --json` run: (particle-steps per second, {phase: share %})."""
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    done = subprocess.run([binary, "bench"] + arguments, env=env, capture_output=True, text=True)
+    done = subprocess.run([binary, "bench"] + arguments + ["--json"], env=env,
+                          capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"{binary} bench failed ({done.returncode}):\n{done.stderr.strip()}")
-    speed, shares = None, {}
-    for line in done.stdout.splitlines():
-        m = re.match(r"particle-steps per second\s+([0-9.e+-]+)", line)
-        if m:
-            speed = float(m.group(1))
-        m = re.match(r"\s{2}(\S.*?)\s+[0-9.]+ s\s+([0-9.]+)%", line)
-        if m:
-            shares[m.group(1)] = float(m.group(2))
-    if speed is None:
-        sys.exit(f"{binary} bench printed no particle-steps per second:\n{done.stdout}")
-    return speed, shares
+    report = json.loads(done.stdout)
+    wall = report["wall_seconds"]
+    shares = {phase: 100 * seconds / wall for phase, seconds in report["phase_seconds"].items()}
+    return report["particle_steps_per_second"], shares
 
 
 def main():

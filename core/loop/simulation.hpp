@@ -138,8 +138,7 @@ class Simulation {
     void compute_density_rates();
     void drift();
     void apply_boundaries_after_integration();
-    void call_boundary(std::size_t k, const char* phase,
-                       void (BoundaryCondition::*call)(StepContext&));
+    void call_boundaries(const char* phase, void (BoundaryCondition::*call)(StepContext&));
     void check_health();
 
     ParticleStore particles_;

@@ -60,8 +60,7 @@ void Simulation::apply_boundaries_before_forces() {
     if (boundaries_.empty())
         return;
     PhaseTimer timer(clock_, "boundaries");
-    for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        call_boundary(k, "boundaries (before forces)", &BoundaryCondition::before_forces);
+    call_boundaries("boundaries (before forces)", &BoundaryCondition::before_forces);
 }
 
 namespace {
@@ -82,29 +81,33 @@ KindCounts count_kinds(const ParticleStore& particles) {
 }
 }  // namespace
 
-// Runs one boundary condition and checks what it says it did to the points
-// against what the store shows: a condition may add ghosts, turn ghosts into
-// fluid and back, and remove ghosts, but it may not make or lose fluid unseen.
-void Simulation::call_boundary(std::size_t k, const char* phase,
-                               void (BoundaryCondition::*call)(StepContext&)) {
-    const KindCounts before = count_kinds(particles_);
-    StepContext c = context();
-    call_plugin(boundary_origins_[k], site(phase), [&] { (boundaries_[k].get()->*call)(c); });
-    const PointLedger& l = c.ledger;
-    const KindCounts after = count_kinds(particles_);
-    if (after.fluid - before.fluid != l.to_fluid - l.to_ghost ||
-        after.ghosts - before.ghosts != l.spawned + l.to_ghost - l.to_fluid - l.removed ||
-        after.others != before.others)
-        throw_plugin_fault(
-            boundary_origins_[k], site(phase), "broke the point balance",
-            "it reported " + std::to_string(l.spawned) + " spawned, " + std::to_string(l.to_fluid) +
-                " ghosts to fluid, " + std::to_string(l.to_ghost) + " fluid to ghosts, " +
-                std::to_string(l.removed) + " removed, but the fluid count went from " +
-                std::to_string(before.fluid) + " to " + std::to_string(after.fluid) +
-                ", ghosts from " + std::to_string(before.ghosts) + " to " +
-                std::to_string(after.ghosts) + " and other points from " +
-                std::to_string(before.others) + " to " + std::to_string(after.others));
-    ledger_ += l;
+// Runs each boundary condition in turn and checks what it says it did to the
+// points against what the store shows: a condition may add ghosts, turn ghosts
+// into fluid and back, and remove ghosts, but it may not make or lose fluid
+// unseen. The counts after one condition are those before the next.
+void Simulation::call_boundaries(const char* phase, void (BoundaryCondition::*call)(StepContext&)) {
+    KindCounts before = count_kinds(particles_);
+    for (std::size_t k = 0; k < boundaries_.size(); ++k) {
+        StepContext c = context();
+        call_plugin(boundary_origins_[k], site(phase), [&] { (boundaries_[k].get()->*call)(c); });
+        const PointLedger& l = c.ledger;
+        const KindCounts after = count_kinds(particles_);
+        if (after.fluid - before.fluid != l.to_fluid - l.to_ghost ||
+            after.ghosts - before.ghosts != l.spawned + l.to_ghost - l.to_fluid - l.removed ||
+            after.others != before.others)
+            throw_plugin_fault(
+                boundary_origins_[k], site(phase), "broke the point balance",
+                "it reported " + std::to_string(l.spawned) + " spawned, " +
+                    std::to_string(l.to_fluid) + " ghosts to fluid, " + std::to_string(l.to_ghost) +
+                    " fluid to ghosts, " + std::to_string(l.removed) +
+                    " removed, but the fluid count went from " + std::to_string(before.fluid) +
+                    " to " + std::to_string(after.fluid) + ", ghosts from " +
+                    std::to_string(before.ghosts) + " to " + std::to_string(after.ghosts) +
+                    " and other points from " + std::to_string(before.others) + " to " +
+                    std::to_string(after.others));
+        ledger_ += l;
+        before = after;
+    }
 }
 
 // Bins the points into cells and lists each point's neighbours once for the
@@ -299,8 +302,7 @@ void Simulation::apply_boundaries_after_integration() {
     if (boundaries_.empty())
         return;
     PhaseTimer timer(clock_, "boundaries");
-    for (std::size_t k = 0; k < boundaries_.size(); ++k)
-        call_boundary(k, "boundaries (after integration)", &BoundaryCondition::after_integration);
+    call_boundaries("boundaries (after integration)", &BoundaryCondition::after_integration);
 }
 
 void Simulation::check_health() {

@@ -6,11 +6,12 @@
 // numbered with x fastest. The cells of a row along x are then one contiguous
 // run of the cell order, and a search cuts the 9 rows around a point (3 in
 // 2D) to the x cells within one radius of it, skipping rows the sphere of the
-// radius does not reach: about 70% of the candidates of the classic 27 cells
-// of one radius, most of which lie outside the support. (Cutting each row to
-// the sphere's chord there tests fewer, but its root and roundings per row
-// cost more than they save.) Positions are copied in cell order, so the
-// distance tests read memory in sequence.
+// radius does not reach: by the geometry (8.1 rows of 2.25 radii on average)
+// about 70% of the candidates of the classic 27 cells of one radius, most of
+// which lie outside the support. (Cutting each row to the sphere's chord
+// there tests fewer, but its root and roundings per row cost more than they
+// save.) Positions are copied in cell order, so the distance tests read
+// memory in sequence.
 #pragma once
 
 #include <array>

@@ -28,7 +28,9 @@ class NeighbourList {
     // Point i's neighbours, in cell order (so every sum has a fixed order:
     // results do not depend on the number of threads).
     const std::uint32_t* begin(std::size_t i) const { return row_[i]; }
-    const std::uint32_t* end(std::size_t i) const { return row_[i] + length_[i]; }
+    const std::uint32_t* end(std::size_t i) const {
+        return row_[i] + (first_pair_[i + 1] - first_pair_[i]);
+    }
 
     // Pairs (i, j) listed, each pair counted once per row it is in.
     std::size_t pair_count() const { return pairs_; }
@@ -45,8 +47,11 @@ class NeighbourList {
     // per block, kept between steps): no copy into one array, which for 1e5
     // points of 120 neighbours would move 50 MB a step.
     std::vector<const std::uint32_t*> row_;  // per point, its first neighbour
-    std::vector<std::uint32_t> length_;      // per point, how many
-    std::vector<std::size_t> first_pair_;    // per point, see first_pair()
+    // Per point and one past the last, see first_pair(): row i is
+    // first_pair_[i + 1] - first_pair_[i] long.
+    std::vector<std::size_t> first_pair_;
+    // Per block, scratch of build(): its pairs' count, then the number of its first pair.
+    std::vector<std::size_t> block_first_pair_;
     std::vector<std::vector<std::uint32_t>> block_buffers_;
     std::size_t pairs_ = 0;
     MinimumImage image_;

@@ -6,6 +6,20 @@
 
 namespace swell {
 
+namespace {
+// f(values) for every column of the map, one column per thread at a time
+// (the columns are independent).
+template <class Columns, class F>
+void for_each_column_in_parallel(Columns& columns, F f) {
+    std::vector<std::vector<double>*> values;
+    for (auto& [name, column] : columns)
+        values.push_back(&column.values);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(values.size()); ++c)
+        f(*values[static_cast<std::size_t>(c)]);
+}
+}  // namespace
+
 const char* to_string(Kind kind) {
     switch (kind) {
         case Kind::Fluid:
@@ -184,13 +198,7 @@ std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& rem
     };
     compact(kind_);
     compact(id_);
-    // One column per thread at a time: the columns are independent.
-    std::vector<std::vector<double>*> columns;
-    for (auto& [name, col] : columns_)
-        columns.push_back(&col.values);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(columns.size()); ++c)
-        compact(*columns[static_cast<std::size_t>(c)]);
+    for_each_column_in_parallel(columns_, compact);
     return n - kept;
 }
 
@@ -206,12 +214,7 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     };
     apply(kind_);
     apply(id_);
-    std::vector<std::vector<double>*> columns;
-    for (auto& [name, col] : columns_)
-        columns.push_back(&col.values);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(columns.size()); ++c)
-        apply(*columns[static_cast<std::size_t>(c)]);
+    for_each_column_in_parallel(columns_, apply);
 }
 
 std::size_t ParticleStore::count(Kind kind) const {
