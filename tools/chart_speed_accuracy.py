@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Speed against accuracy for the dam break: the surge front's largest error
 over T in [0.5, 3] against the run's wall time, across spacing, time step,
-kernel and 2D against 3D; the error against Martin & Moyce (1952) on the left,
+kernel, precision of the pair sums (hollow markers: single) and 2D against 3D; the error against Martin & Moyce (1952) on the left,
 against the finest run (2D cubic a/50, the converged answer of the model) on
 the right. The left panel is bounded below by what the model leaves out (the
 gate, the floor's friction: docs/decisions.md), the right one shows what each
@@ -35,8 +35,12 @@ CONFIGS = [
     ("2D Wendland a/25, h=1.3dx", 2, ["/fluid/kernel/type=wendland_c2", "/fluid/smoothing_ratio=1.3"]),
     ("2D Wendland a/50, h=1.3dx", 2, ["/fluid/kernel/type=wendland_c2", "/fluid/smoothing_ratio=1.3",
                                       "/fluid/spacing=0.002", "/time/step=0.00002"]),
+    ("2D cubic a/25, single", 2, ["/fluid/precision=single"]),
+    ("2D cubic a/50, single", 2, ["/fluid/spacing=0.002", "/time/step=0.00002", "/fluid/precision=single"]),
     ("3D cubic a/10", 3, ["/time/end=0.215"]),
     ("3D cubic a/15", 3, ["/fluid/spacing=0.006667", "/time/step=0.0000667", "/time/end=0.215"]),
+    ("3D cubic a/15, single", 3, ["/fluid/spacing=0.006667", "/time/step=0.0000667", "/time/end=0.215",
+                                  "/fluid/precision=single"]),
 ]
 
 
@@ -131,9 +135,10 @@ def plot(rows, out, threads):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.8))
     for k, r in enumerate(rows):  # one colour per configuration in both panels
         marker = "o" if r["dimension"] == 2 else "s"
-        ax.semilogx(r["wall_seconds"], 100 * r["max_front_error"], marker, color=f"C{k}", label=r["label"])
+        style = dict(color=f"C{k % 10}", markerfacecolor="none" if "single" in r["label"] else f"C{k % 10}")
+        ax.semilogx(r["wall_seconds"], 100 * r["max_front_error"], marker, label=r["label"], **style)
         if r["label"] != REFERENCE:
-            bx.loglog(r["wall_seconds"], 100 * r["difference_from_finest"], marker, color=f"C{k}")
+            bx.loglog(r["wall_seconds"], 100 * r["difference_from_finest"], marker, **style)
     ax.axhline(10, color="k", lw=0.6, ls="--")
     ax.text(ax.get_xlim()[0], 10.3, " issue 3's 10%", fontsize=7)
     ax.set_xlabel(f"wall time [s], {threads} threads")

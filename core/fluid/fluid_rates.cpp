@@ -1,7 +1,12 @@
 #include "fluid/fluid_rates.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <utility>
 
 #include "fluid/fluid_fields.hpp"
@@ -15,23 +20,61 @@ void update_pressure(ParticleStore& particles, const EquationOfState& eos) {
 
 namespace {
 
-// The pair loop of pass 1, compiled for each dimension and with and without
-// the viscosity term, so that a scene pays in the hot loop only for what it uses.
-template <int Dimension, bool with_viscosity>
+// The minimum image in the precision of the sums (for double exactly
+// MinimumImage::apply).
+template <class Real>
+struct Image {
+    Real period[3], inverse[3];
+    explicit Image(const MinimumImage& m) {
+        for (int d = 0; d < 3; ++d) {
+            period[d] = static_cast<Real>(m.period[d]);
+            inverse[d] = static_cast<Real>(m.inverse[d]);
+        }
+    }
+    void apply(Real& dx, Real& dy, Real& dz) const {
+        dx -= period[0] * std::nearbyint(dx * inverse[0]);
+        dy -= period[1] * std::nearbyint(dy * inverse[1]);
+        dz -= period[2] * std::nearbyint(dz * inverse[2]);
+    }
+};
+
+// A neighbour's index as the gathers take it: in single precision signed
+// 32-bit, so that one instruction gathers 16 floats (64-bit indices hold 8);
+// compute_accelerations checks that the points fit.
+template <class Real>
+using GatherIndex = std::conditional_t<std::is_same_v<Real, float>, std::int32_t, std::uint32_t>;
+
+// What the forces pass reads for every neighbour j, in the precision of its sums.
+template <class Real>
+struct ForceArrays {
+    const Real *x[3], *u[3], *rho, *m, *p_over_rho2;
+};
+
+// What continuity reads (u the half-step velocities).
+template <class Real>
+struct ContinuityArrays {
+    const Real *x[3], *u[3], *m_over_rho;
+};
+
+// The pair loop of pass 1, compiled for each dimension, with and without the
+// viscosity term (a scene pays in the hot loop only for what it uses), and in
+// each precision of the sums.
+template <int Dimension, bool with_viscosity, class Real>
 void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                    const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                   const ArtificialViscosity& viscosity, const double* p_over_rho2,
-                   double* factor_out) {
+                   const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
+                   Real* factor_out) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
-    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
-    const ConstVectorColumns u = std::as_const(particles).vector(field::velocity);
     const VectorColumns a = particles.vector(field::acceleration);
-    const double* rho = particles.scalar(field::density);
-    const double* m = particles.scalar(field::mass);
     const Kind* kind = particles.kind();
-    const MinimumImage image = neighbours.image();
-    const double two_alpha_c_h = 2 * viscosity.alpha * viscosity.sound_speed * viscosity.h;
-    const double eta2 = 0.01 * viscosity.h * viscosity.h;
+    const Image<Real> image(neighbours.image());
+    const Real two_alpha_c_h =
+        static_cast<Real>(2 * viscosity.alpha * viscosity.sound_speed * viscosity.h);
+    const Real eta2 = static_cast<Real>(0.01 * viscosity.h * viscosity.h);
+    const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
+    const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
+    const Real *rho = in.rho, *m = in.m, *p_over_rho2 = in.p_over_rho2;
+    const KernelTable::GradientFactor<Real> gradient_factor = kernel.gradient_factor<Real>();
 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -40,31 +83,32 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                 a.c[d][i] = 0;
             continue;
         }
-        const double xi = x.c[0][i], yi = x.c[1][i], zi = Dimension == 3 ? x.c[2][i] : 0.0;
-        const double ui = u.c[0][i], vi = u.c[1][i], wi = Dimension == 3 ? u.c[2][i] : 0.0;
-        const double pi_over_rho2 = p_over_rho2[i];
-        const double rho_i = rho[i];
-        double ax = 0, ay = 0, az = 0;
+        const Real xi = x0[i], yi = x1[i], zi = Dimension == 3 ? x2[i] : Real(0);
+        const Real ui = with_viscosity ? u0[i] : Real(0), vi = with_viscosity ? u1[i] : Real(0);
+        const Real wi = with_viscosity && Dimension == 3 ? u2[i] : Real(0);
+        const Real pi_over_rho2 = p_over_rho2[i];
+        const Real rho_i = with_viscosity ? rho[i] : Real(0);
+        Real ax = 0, ay = 0, az = 0;
         const std::uint32_t* list = neighbours.begin(static_cast<std::size_t>(i));
         const std::ptrdiff_t count = neighbours.end(static_cast<std::size_t>(i)) - list;
-        double* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
+        Real* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
         // Vectorised across neighbours (gathers); the sums are then formed in
         // a fixed order of lanes, the same for any number of threads.
 #pragma omp simd reduction(+ : ax, ay, az)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
-            const std::uint32_t j = list[k];
-            double dx = xi - x.c[0][j], dy = yi - x.c[1][j];
-            double dz = Dimension == 3 ? zi - x.c[2][j] : 0.0;
+            const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
+            Real dx = xi - x0[j], dy = yi - x1[j];
+            Real dz = Dimension == 3 ? zi - x2[j] : Real(0);
             image.apply(dx, dy, dz);
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            const double f = kernel.gradient_factor_within(std::sqrt(r2));
+            const Real r2 = dx * dx + dy * dy + dz * dz;
+            const Real f = gradient_factor(std::sqrt(r2));
             factor[k] = f;  // continuity reads it (the positions do not move in between)
-            double s = pi_over_rho2 + p_over_rho2[j];
+            Real s = pi_over_rho2 + p_over_rho2[j];
             if constexpr (with_viscosity) {
-                const double dot = (ui - u.c[0][j]) * dx + (vi - u.c[1][j]) * dy +
-                                   (Dimension == 3 ? (wi - u.c[2][j]) * dz : 0.0);
+                const Real dot = (ui - u0[j]) * dx + (vi - u1[j]) * dy +
+                                 (Dimension == 3 ? (wi - u2[j]) * dz : Real(0));
                 // Pi_ij = -alpha c h mu_ij / rho_ij in one division; approaching pairs only.
-                const double approaching = dot < 0 ? dot : 0.0;
+                const Real approaching = dot < 0 ? dot : Real(0);
                 s -= two_alpha_c_h * approaching / ((r2 + eta2) * (rho_i + rho[j]));
             }
             s *= m[j] * f;
@@ -72,53 +116,54 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
             ay -= s * dy;
             az -= s * dz;
         }
-        a.c[0][i] = ax + gravity[0];
-        a.c[1][i] = ay + gravity[1];
+        a.c[0][i] = static_cast<double>(ax) + gravity[0];
+        a.c[1][i] = static_cast<double>(ay) + gravity[1];
         if constexpr (Dimension == 3)
-            a.c[2][i] = az + gravity[2];
+            a.c[2][i] = static_cast<double>(az) + gravity[2];
     }
 }
 
 // One point's continuity sum, sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij, with
 // F(r_ij) either taken from the forces pass (a fluid point's row) or
 // evaluated here (a wall's row, which the forces pass does not visit).
-template <int Dimension, bool factor_given>
-double continuity_sum(std::size_t i, const NeighbourList& neighbours, const KernelTable& kernel,
-                      const ConstVectorColumns& x, const ConstVectorColumns& u,
-                      const double* m_over_rho, const double* given) {
-    const MinimumImage image = neighbours.image();  // a copy: no aliasing with the sums
-    const double xi = x.c[0][i], yi = x.c[1][i], zi = Dimension == 3 ? x.c[2][i] : 0.0;
-    const double ui = u.c[0][i], vi = u.c[1][i], wi = Dimension == 3 ? u.c[2][i] : 0.0;
-    double sum = 0;
+template <int Dimension, bool factor_given, class Real>
+Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const KernelTable& kernel,
+                    const ContinuityArrays<Real>& in, const Real* given) {
+    const Image<Real> image(neighbours.image());  // a copy: no aliasing with the sums
+    const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
+    const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
+    const Real* m_over_rho = in.m_over_rho;
+    const KernelTable::GradientFactor<Real> gradient_factor = kernel.gradient_factor<Real>();
+    const Real xi = x0[i], yi = x1[i], zi = Dimension == 3 ? x2[i] : Real(0);
+    const Real ui = u0[i], vi = u1[i], wi = Dimension == 3 ? u2[i] : Real(0);
+    Real sum = 0;
     const std::uint32_t* list = neighbours.begin(i);
     const std::ptrdiff_t count = neighbours.end(i) - list;
-    const double* factor = factor_given ? given + neighbours.first_pair(i) : nullptr;
+    const Real* factor = factor_given ? given + neighbours.first_pair(i) : nullptr;
 #pragma omp simd reduction(+ : sum)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
-        const std::uint32_t j = list[k];
-        double dx = xi - x.c[0][j], dy = yi - x.c[1][j];
-        double dz = Dimension == 3 ? zi - x.c[2][j] : 0.0;
+        const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
+        Real dx = xi - x0[j], dy = yi - x1[j];
+        Real dz = Dimension == 3 ? zi - x2[j] : Real(0);
         image.apply(dx, dy, dz);
-        double f;
+        Real f;
         if constexpr (factor_given)
             f = factor[k];
         else
-            f = kernel.gradient_factor_within(std::sqrt(dx * dx + dy * dy + dz * dz));
-        double dot = (ui - u.c[0][j]) * dx + (vi - u.c[1][j]) * dy;
+            f = gradient_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
+        Real dot = (ui - u0[j]) * dx + (vi - u1[j]) * dy;
         if constexpr (Dimension == 3)
-            dot += (wi - u.c[2][j]) * dz;
+            dot += (wi - u2[j]) * dz;
         sum += m_over_rho[j] * f * dot;
     }
     return sum;
 }
 
-template <int Dimension>
+template <int Dimension, class Real>
 void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
-                   const KernelTable& kernel, bool walls_by_continuity, const double* m_over_rho,
-                   const double* fluid_factors) {
+                   const KernelTable& kernel, bool walls_by_continuity,
+                   const ContinuityArrays<Real>& in, const Real* fluid_factors) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
-    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
-    const ConstVectorColumns u = std::as_const(particles).vector(field::velocity_half);
     const double* rho = particles.scalar(field::density);
     double* drho = particles.scalar(field::density_rate);
     const Kind* kind = particles.kind();
@@ -127,68 +172,176 @@ void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t p = static_cast<std::size_t>(i);
         if (kind[i] == Kind::Fluid)
-            drho[i] = rho[i] * continuity_sum<Dimension, true>(p, neighbours, kernel, x, u,
-                                                               m_over_rho, fluid_factors);
+            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, true>(
+                                   p, neighbours, kernel, in, fluid_factors));
         else if (kind[i] == Kind::Wall && walls_by_continuity)
-            drho[i] = rho[i] * continuity_sum<Dimension, false>(p, neighbours, kernel, x, u,
-                                                                m_over_rho, nullptr);
+            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, false, Real>(
+                                   p, neighbours, kernel, in, nullptr));
         else
             drho[i] = 0;
     }
 }
 
 // out[i] = factor(i) for every point, into a buffer kept between steps.
-template <class Factor>
-double* per_point(std::vector<double>& out, std::size_t n, Factor factor) {
+template <class Real, class Factor>
+Real* per_point(std::vector<Real>& out, std::size_t n, Factor factor) {
     out.resize(n);
-    double* o = out.data();
+    Real* o = out.data();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
-        o[i] = factor(i);
+        o[i] = static_cast<Real>(factor(i));
     return o;
+}
+
+// Single-precision copies of columns, in one pass over the points: to[c][i]
+// = from[c][i] for the first `count` pairs (resized to n, kept between steps).
+struct ColumnCopy {
+    std::vector<float>* to;
+    const double* from;
+};
+template <std::size_t capacity>
+void copy_in_single(const std::array<ColumnCopy, capacity>& columns, std::size_t count,
+                    std::size_t n) {
+    std::array<float*, capacity> to{};
+    std::array<const double*, capacity> from{};
+    for (std::size_t c = 0; c < count; ++c) {
+        columns[c].to->resize(n);
+        to[c] = columns[c].to->data();
+        from[c] = columns[c].from;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+        for (std::size_t c = 0; c < count; ++c)
+            to[c][i] = static_cast<float>(from[c][i]);
+}
+
+template <int Dimension, class Real>
+void run_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
+                       const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                       const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
+                       Real* factor) {
+    if (viscosity.alpha > 0)
+        accelerations<Dimension, true>(particles, neighbours, kernel, gravity, viscosity, in,
+                                       factor);
+    else
+        accelerations<Dimension, false>(particles, neighbours, kernel, gravity, viscosity, in,
+                                        factor);
+}
+
+template <class Real>
+void run_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
+                       const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                       const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
+                       Real* factor) {
+    if (particles.dimension() == 3)
+        run_accelerations<3>(particles, neighbours, kernel, gravity, viscosity, in, factor);
+    else
+        run_accelerations<2>(particles, neighbours, kernel, gravity, viscosity, in, factor);
+}
+
+template <class Real>
+void run_density_rates(ParticleStore& particles, const NeighbourList& neighbours,
+                       const KernelTable& kernel, bool walls_by_continuity,
+                       const ContinuityArrays<Real>& in, const Real* factors) {
+    if (particles.dimension() == 3)
+        density_rates<3>(particles, neighbours, kernel, walls_by_continuity, in, factors);
+    else
+        density_rates<2>(particles, neighbours, kernel, walls_by_continuity, in, factors);
 }
 
 }  // namespace
 
 void compute_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                            const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                           const ArtificialViscosity& viscosity, PairTerms& terms) {
+                           const ArtificialViscosity& viscosity, PairTerms& terms,
+                           Precision precision) {
+    const std::size_t n = particles.size();
     const double* rho = particles.scalar(field::density);
     const double* p = particles.scalar(field::pressure);
-    const double* q = per_point(terms.pressure_over_density2, particles.size(),
+    // In double precision always: the body loads read it.
+    const double* q = per_point(terms.pressure_over_density2, n,
                                 [&](std::ptrdiff_t i) { return p[i] / (rho[i] * rho[i]); });
-
-    terms.gradient_factor.resize(neighbours.pair_count());
-    double* f = terms.gradient_factor.data();
+    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const ConstVectorColumns u = std::as_const(particles).vector(field::velocity);
+    const double* m = particles.scalar(field::mass);
     const bool viscous = viscosity.alpha > 0;
-    if (particles.dimension() == 3) {
-        if (viscous)
-            accelerations<3, true>(particles, neighbours, kernel, gravity, viscosity, q, f);
-        else
-            accelerations<3, false>(particles, neighbours, kernel, gravity, viscosity, q, f);
-    } else {
-        if (viscous)
-            accelerations<2, true>(particles, neighbours, kernel, gravity, viscosity, q, f);
-        else
-            accelerations<2, false>(particles, neighbours, kernel, gravity, viscosity, q, f);
+    terms.precision = precision;
+
+    if (precision == Precision::Double) {
+        terms.gradient_factor.resize(neighbours.pair_count());
+        const ForceArrays<double> in{{x.c[0], x.c[1], x.c[2]}, {u.c[0], u.c[1], u.c[2]}, rho, m, q};
+        run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
+                          terms.gradient_factor.data());
+        return;
     }
+    if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+        throw std::runtime_error("single-precision pair sums index points with signed 32-bit "
+                                 "integers: " +
+                                 std::to_string(n) + " points are too many (use double)");
+    SinglePrecisionCopies& c = terms.single;
+    std::array<ColumnCopy, 9> columns{};
+    std::size_t count = 0;
+    for (int d = 0; d < particles.dimension(); ++d) {
+        columns[count++] = {&c.position[d], x.c[d]};
+        if (viscous)
+            columns[count++] = {&c.velocity[d], u.c[d]};
+    }
+    columns[count++] = {&c.pressure_over_density2, q};
+    columns[count++] = {&c.mass, m};
+    if (viscous)
+        columns[count++] = {&c.density, rho};
+    copy_in_single(columns, count, n);
+    ForceArrays<float> in{};
+    for (int d = 0; d < particles.dimension(); ++d) {
+        in.x[d] = c.position[d].data();
+        in.u[d] = viscous ? c.velocity[d].data() : nullptr;
+    }
+    in.p_over_rho2 = c.pressure_over_density2.data();
+    in.m = c.mass.data();
+    in.rho = viscous ? c.density.data() : nullptr;
+    terms.gradient_factor_single.resize(neighbours.pair_count());
+    run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
+                      terms.gradient_factor_single.data());
 }
 
 void compute_density_rates(ParticleStore& particles, const NeighbourList& neighbours,
                            const KernelTable& kernel, bool walls_by_continuity, PairTerms& terms) {
+    const std::size_t n = particles.size();
     const double* rho = particles.scalar(field::density);
     const double* m = particles.scalar(field::mass);
-    const double* v = per_point(terms.mass_over_density, particles.size(),
-                                [&](std::ptrdiff_t i) { return m[i] / rho[i]; });
+    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const ConstVectorColumns u = std::as_const(particles).vector(field::velocity_half);
+    auto m_over_rho = [&](std::ptrdiff_t i) { return m[i] / rho[i]; };
 
     // The fluid rows' F(r) from the forces pass of this step, over this neighbour list.
-    if (terms.gradient_factor.size() != neighbours.pair_count())
+    const std::size_t factors = terms.precision == Precision::Double
+                                    ? terms.gradient_factor.size()
+                                    : terms.gradient_factor_single.size();
+    if (factors != neighbours.pair_count())
         throw std::logic_error("compute_density_rates before compute_accelerations");
-    const double* f = terms.gradient_factor.data();
-    if (particles.dimension() == 3)
-        density_rates<3>(particles, neighbours, kernel, walls_by_continuity, v, f);
-    else
-        density_rates<2>(particles, neighbours, kernel, walls_by_continuity, v, f);
+
+    if (terms.precision == Precision::Double) {
+        const ContinuityArrays<double> in{{x.c[0], x.c[1], x.c[2]},
+                                          {u.c[0], u.c[1], u.c[2]},
+                                          per_point(terms.mass_over_density, n, m_over_rho)};
+        run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
+                          terms.gradient_factor.data());
+        return;
+    }
+    // The positions' copies are the forces pass's: the points have not moved since.
+    SinglePrecisionCopies& c = terms.single;
+    std::array<ColumnCopy, 3> columns{};
+    for (int d = 0; d < particles.dimension(); ++d)
+        columns[static_cast<std::size_t>(d)] = {&c.velocity[d], u.c[d]};
+    copy_in_single(columns, static_cast<std::size_t>(particles.dimension()), n);
+    ContinuityArrays<float> in{};
+    for (int d = 0; d < particles.dimension(); ++d) {
+        in.x[d] = c.position[d].data();
+        in.u[d] = c.velocity[d].data();
+    }
+    in.m_over_rho = per_point(c.mass_over_density, n, m_over_rho);
+    run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
+                      terms.gradient_factor_single.data());
 }
 
 }  // namespace swell

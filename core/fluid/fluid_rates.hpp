@@ -29,6 +29,19 @@ struct ArtificialViscosity {
     double h = 0;            // smoothing length
 };
 
+// The arithmetic of the pair sums (scene: /fluid/precision). Single
+// precision gathers twice as many values per instruction and moves half the
+// bytes; the state and its integration stay in double either way, and so do
+// the sums' results once formed (docs/performance.md measures both).
+enum class Precision { Double, Single };
+
+// Float copies of the columns the single-precision pair loops gather from,
+// made once per pass and kept between steps.
+struct SinglePrecisionCopies {
+    std::vector<float> position[3], velocity[3];
+    std::vector<float> pressure_over_density2, mass, density, mass_over_density;
+};
+
 // Per-point factors that every pair loop reads for each neighbour j
 // (p_j / rho_j^2, m_j / rho_j): formed once per point, not once per pair, and
 // kept between steps so that the time loop does not allocate.
@@ -40,17 +53,24 @@ struct PairTerms {
     // continuity, over the same pairs at the same positions, reads it back
     // (the kernel table's two gathers and a square root per pair, once).
     std::vector<double> gradient_factor;
+    // The same in single precision, and the copies of that precision's loops.
+    std::vector<float> gradient_factor_single;
+    SinglePrecisionCopies single;
+    Precision precision = Precision::Double;  // of this step's forces pass
 };
 
 // Pass 1, for every fluid point i:
 //   du_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
 // from "position", "density", "pressure" (and "velocity" for Pi); other kinds
-// get a = 0. Leaves p/rho^2 of every point in terms (body loads read it).
+// get a = 0. Leaves p/rho^2 of every point in terms (body loads read it), in
+// double whatever the precision of the sums.
 void compute_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                            const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                           const ArtificialViscosity& viscosity, PairTerms& terms);
+                           const ArtificialViscosity& viscosity, PairTerms& terms,
+                           Precision precision = Precision::Double);
 
-// Pass 2 (after pass 1 of the same step, whose F(r) it reads from terms),
+// Pass 2 (after pass 1 of the same step, whose F(r) it reads from terms, in
+// pass 1's precision),
 // for every fluid and wall point i:
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij
 // with u the velocities in "velocity_half". Wall points get a density rate too

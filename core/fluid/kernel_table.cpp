@@ -19,6 +19,8 @@ KernelTable::KernelTable(const Kernel& kernel, double h, int dimension, int inte
     }
     w_[intervals] = 0;
     f_[intervals] = 0;
+    inverse_dr_single_ = static_cast<float>(inverse_dr_);
+    f_single_.assign(f_.begin(), f_.end());  // each sample rounded to the nearest float
 }
 
 double KernelTable::first_non_finite_q() const {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "swell/kernel.hpp"
@@ -40,20 +41,39 @@ class KernelTable {
     }
 
     // F(r) alone for a pair known to lie within the support (a neighbour list's
-    // pairs): no range test, so the loops over neighbours have no branch. A
-    // pair just inside the radius may round to k = intervals, which the
-    // table's padding (two entries past the end, both 0) covers.
-    double gradient_factor_within(double r) const {
-        const double x = r * inverse_dr_;
-        const int k = static_cast<int>(x);
-        const double t = x - k;
-        return f_[k] + t * (f_[k + 1] - f_[k]);
+    // pairs), in double or single precision: no range test, so the loops over
+    // neighbours have no branch. A pair just inside the radius may round to
+    // k = intervals, which the table's padding (two entries past the end,
+    // both 0) covers. A pair loop copies this before its loop, so that the
+    // samples' address is a register and each lookup one gather with 32-bit
+    // indices (through the table object the compiler formed 64-bit addresses).
+    template <class Real>
+    struct GradientFactor {
+        const Real* samples;
+        Real inverse_dr;
+        Real operator()(Real r) const {
+            const Real x = r * inverse_dr;
+            const int k = static_cast<int>(x);
+            const Real t = x - static_cast<Real>(k);
+            const Real below = samples[k], above = (samples + 1)[k];
+            return below + t * (above - below);
+        }
+    };
+    template <class Real>
+    GradientFactor<Real> gradient_factor() const {
+        if constexpr (std::is_same_v<Real, float>)
+            return {f_single_.data(), inverse_dr_single_};
+        else
+            return {f_.data(), inverse_dr_};
     }
+    double gradient_factor_within(double r) const { return gradient_factor<double>()(r); }
 
   private:
     double h_ = 0, radius_ = 0, inverse_dr_ = 0;
     int intervals_ = 0;
     std::vector<double> w_, f_;
+    float inverse_dr_single_ = 0;
+    std::vector<float> f_single_;
 };
 
 }  // namespace swell

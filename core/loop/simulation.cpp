@@ -99,6 +99,7 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
                                    " m/s; expected a finite number > 0");
         model.viscosity = {f["artificial_viscosity"].get<double>(), model.sound_speed, model.h};
         model.walls_by_continuity = f["wall_density"] == "continuity";
+        model.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
         fluid_ = std::move(model);
 
         for (const char* name : {field::velocity, field::velocity_half, field::acceleration})

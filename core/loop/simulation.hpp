@@ -36,6 +36,7 @@ struct FluidModel {
     double sound_speed = 0;           // the eos's, asked once at set-up
     ArtificialViscosity viscosity;    // alpha = 0 unless the scene asks for it
     bool walls_by_continuity = true;  // /fluid/wall_density: "continuity", else "rest" (rho0)
+    Precision precision = Precision::Double;  // /fluid/precision: of the pair sums
 };
 
 // Wall time spent in each named phase of the loop.

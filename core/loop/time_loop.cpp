@@ -144,7 +144,7 @@ void Simulation::compute_forces() {
     PhaseTimer timer(clock_, "fluid forces");
     update_pressure_checked(site("fluid forces"));
     compute_accelerations(particles_, neighbours_, fluid_->table, gravity_, fluid_->viscosity,
-                          pair_terms_);
+                          pair_terms_, fluid_->precision);
 }
 
 void Simulation::compute_body_loads() {

@@ -85,6 +85,12 @@ std::vector<ParameterSpec> make_scene_members() {
                     .at_least(0)
                     .describe("alpha of Monaghan's artificial viscosity; 0 (off) in the paper's "
                               "scenes, about 0.01-0.1 to damp noise in validation tanks"),
+                choice("precision", {"double", "single"})
+                    .default_value("double")
+                    .describe("arithmetic of the pair sums (forces and continuity): 'single' "
+                              "gathers twice the values per instruction (faster; the sums "
+                              "carry about 1e-7 relative error per term); positions, velocities, "
+                              "densities and their integration stay in double"),
                 choice("wall_density", {"continuity", "rest"})
                     .default_value("continuity")
                     .describe("how wall points get their density: 'continuity' (dynamic "

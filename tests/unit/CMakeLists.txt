@@ -8,7 +8,8 @@ add_executable(unit_tests
   series_file_test.cpp
   run_folder_test.cpp
   sweep_spec_test.cpp
-  plugin_fault_test.cpp)
+  plugin_fault_test.cpp
+  fluid_rates_test.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(unit_tests PRIVATE swell_core GTest::gtest_main)
 # kernel_test.cpp loads the real kernel and eos plugins from the build's plugin folder.

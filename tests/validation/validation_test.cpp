@@ -134,8 +134,8 @@ FrontComparison compare_front(swell::LoadedScene scene, double a) {
 
 // p = rho0 g (H - y) after settling: slope within 3%, bottom pressure within
 // 5%, density within 1% of rho0, and the velocity noise decaying.
-TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) {
-    auto scene = load("hydrostatic/hydrostatic_2d.json");
+static void expect_hydrostatic_tank(const std::vector<std::string>& sets) {
+    auto scene = load("hydrostatic/hydrostatic_2d.json", sets);
     swell::Simulation simulation(scene);
     const double rho0 = 1000, g = 9.81, depth = 0.2;
     std::vector<double> kinetic;  // every 0.1 s
@@ -178,6 +178,14 @@ TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) {
                 early, late);
     EXPECT_LT(late, early);
     EXPECT_LT(late, 1e-3 * 98.0);
+}
+
+TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) { expect_hydrostatic_tank({}); }
+
+// The same bounds with the pair sums in single precision (/fluid/precision):
+// their rounding (1e-7 of a term) is far below the 1% the bounds allow.
+TEST(Hydrostatic, Tank2dInSinglePrecisionPressureGrowsLinearlyWithDepth) {
+    expect_hydrostatic_tank({"/fluid/precision=single"});
 }
 
 // Total fluid mass in a closed tank: points are neither lost nor created and
@@ -240,6 +248,19 @@ TEST(DamBreak, Front2dFollowsMartinMoyce) {
     EXPECT_LE(c.origin_shift, 0.4);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
+}
+
+// The 2D front with the pair sums in single precision: the same bounds, and
+// its largest error against the data within 1% (of Z) of the double run's.
+TEST(DamBreak, Front2dInSinglePrecisionFollowsMartinMoyceAsDoubleDoes) {
+    const FrontComparison d = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
+    const FrontComparison c =
+        compare_front(load("dam_break/dam_break_2d.json", {"/fluid/precision=single"}), 0.1);
+    EXPECT_LT(c.worst_shifted_error, 0.10);
+    EXPECT_LT(c.worst_error, 0.20);
+    EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
+    EXPECT_NEAR(c.worst_error, d.worst_error, 0.01);
+    EXPECT_NEAR(c.worst_shifted_error, d.worst_shifted_error, 0.01);
 }
 
 // The same column in 3D at coarse resolution (a / 10), to T = 3.

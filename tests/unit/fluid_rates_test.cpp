@@ -1,0 +1,191 @@
+// The fluid's two passes (fluid/fluid_rates.hpp) on a disordered 3D block:
+// the single-precision pair sums against the double ones, and the pressure
+// force's pairwise balance (total momentum change zero) in both precisions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "fluid/fluid_fields.hpp"
+#include "fluid/fluid_rates.hpp"
+#include "fluid/kernel_table.hpp"
+#include "neighbors/cell_list.hpp"
+#include "neighbors/neighbour_list.hpp"
+#include "swell/domain.hpp"
+#include "swell/kernel.hpp"
+#include "swell/particle_store.hpp"
+
+namespace {
+
+using swell::Kind;
+using swell::Precision;
+namespace field = swell::field;
+
+constexpr double pi = 3.14159265358979323846;
+
+// The 3D cubic spline (Monaghan's M4), written out here so that the test
+// needs no plugin.
+class CubicSpline3d : public swell::Kernel {
+  public:
+    double support() const override { return 2; }
+    double value(double q) const override {
+        const double s = 1 / pi;
+        if (q < 1)
+            return s * (1 - 1.5 * q * q + 0.75 * q * q * q);
+        return q < 2 ? s * 0.25 * std::pow(2 - q, 3) : 0.0;
+    }
+    double derivative(double q) const override {
+        const double s = 1 / pi;
+        if (q < 1)
+            return s * (-3 * q + 2.25 * q * q);
+        return q < 2 ? -s * 0.75 * std::pow(2 - q, 2) : 0.0;
+    }
+};
+
+// A block of 12 x 8 x 8 points on a lattice of spacing dx, each moved by up
+// to dx / 4, with densities, pressures and velocities that vary from point to
+// point; periodic along x, so that the minimum image is exercised. Points
+// with wall_every > 0 become walls every wall_every-th point.
+struct Block {
+    swell::ParticleStore store{3};
+    swell::Domain domain;
+    double dx = 0.02, h = 0.02;
+
+    explicit Block(int wall_every = 0) {
+        const int nx = 12, ny = 8, nz = 8;
+        domain.dimension = 3;
+        domain.min = Eigen::Vector3d(0, 0, 0);
+        domain.max = Eigen::Vector3d(nx * dx, ny * dx, nz * dx);
+        domain.periodic = {true, false, false};
+        for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
+            store.declare_vector(name);
+        store.declare_scalar(field::density, 1000);
+        store.declare_scalar(field::density_rate);
+        store.declare_scalar(field::pressure);
+        store.declare_scalar(field::mass, 1000 * dx * dx * dx);
+        const std::size_t n = static_cast<std::size_t>(nx) * ny * nz;
+        store.add_points(n, Kind::Fluid);
+        std::mt19937_64 engine(7);
+        auto uniform = [&] { return static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5; };
+        double* rho = store.scalar(field::density);
+        double* p = store.scalar(field::pressure);
+        std::size_t i = 0;
+        for (int z = 0; z < nz; ++z)
+            for (int y = 0; y < ny; ++y)
+                for (int x = 0; x < nx; ++x, ++i) {
+                    const Eigen::Vector3d at((x + 0.5 + 0.5 * uniform()) * dx,
+                                             (y + 0.5 + 0.5 * uniform()) * dx,
+                                             (z + 0.5 + 0.5 * uniform()) * dx);
+                    store.set_vector_at(field::position, i, at);
+                    const Eigen::Vector3d u(uniform(), uniform(), uniform());
+                    store.set_vector_at(field::velocity, i, u);
+                    store.set_vector_at(field::velocity_half, i, u + 0.1 * Eigen::Vector3d::Ones());
+                    rho[i] = 1000 * (1 + 0.02 * uniform());
+                    p[i] = 2000 + 1000 * uniform();  // a hydrostatic-sized pressure, noisy
+                    if (wall_every > 0 && i % static_cast<std::size_t>(wall_every) == 0)
+                        store.kind()[i] = Kind::Wall;
+                }
+    }
+};
+
+struct Rates {
+    std::vector<Eigen::Vector3d> acceleration;
+    std::vector<double> density_rate;
+};
+
+Rates rates(Block& block, Precision precision, double alpha) {
+    const CubicSpline3d kernel;
+    const swell::KernelTable table(kernel, block.h, 3);
+    swell::CellList cells;
+    cells.build(block.store, block.domain, table.radius());
+    swell::NeighbourList neighbours;
+    std::array<bool, swell::kind_count> rows{};
+    rows[static_cast<int>(Kind::Fluid)] = true;
+    rows[static_cast<int>(Kind::Wall)] = true;
+    neighbours.build(cells, block.store, rows);
+    swell::PairTerms terms;
+    const swell::ArtificialViscosity viscosity{alpha, 20.0, block.h};
+    swell::compute_accelerations(block.store, neighbours, table, Eigen::Vector3d::Zero(), viscosity,
+                                 terms, precision);
+    swell::compute_density_rates(block.store, neighbours, table, true, terms);
+    Rates r;
+    for (std::size_t i = 0; i < block.store.size(); ++i) {
+        r.acceleration.push_back(block.store.vector_at(field::acceleration, i));
+        r.density_rate.push_back(block.store.scalar(field::density_rate)[i]);
+    }
+    return r;
+}
+
+double largest_norm(const std::vector<Eigen::Vector3d>& v) {
+    double m = 0;
+    for (const auto& x : v)
+        m = std::max(m, x.norm());
+    return m;
+}
+
+double largest_abs(const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v)
+        m = std::max(m, std::abs(x));
+    return m;
+}
+
+// Single precision rounds each gathered value and each product to 2^-24
+// (6e-8) relative; a row sums about 30 terms, so a point's sum can be off by
+// some 30 * 6e-8 = 2e-6 of its terms' size. With these noisy pressures the
+// sums do not cancel much, so 2e-5 of the largest sum bounds that with room,
+// and is a hundred times below what a wrong term (a missing pair, a wrong
+// image) would give.
+TEST(FluidRates, SinglePrecisionSumsAgreeWithDouble) {
+    for (const double alpha : {0.0, 0.1}) {
+        Block a(5), b(5);
+        const Rates d = rates(a, Precision::Double, alpha);
+        const Rates s = rates(b, Precision::Single, alpha);
+        const double a_scale = largest_norm(d.acceleration);
+        const double rho_scale = largest_abs(d.density_rate);
+        ASSERT_GT(a_scale, 0);
+        ASSERT_GT(rho_scale, 0);
+        double a_error = 0, rho_error = 0;
+        std::size_t walls_with_rates = 0;
+        for (std::size_t i = 0; i < d.acceleration.size(); ++i) {
+            a_error = std::max(a_error, (d.acceleration[i] - s.acceleration[i]).norm());
+            rho_error = std::max(rho_error, std::abs(d.density_rate[i] - s.density_rate[i]));
+            if (a.store.kind()[i] == Kind::Wall && d.density_rate[i] != 0)
+                ++walls_with_rates;
+        }
+        std::printf("alpha %.1f: largest |a| %.4g, difference %.3g; largest |drho/dt| %.4g, "
+                    "difference %.3g\n",
+                    alpha, a_scale, a_error, rho_scale, rho_error);
+        EXPECT_LT(a_error, 2e-5 * a_scale);
+        EXPECT_LT(rho_error, 2e-5 * rho_scale);
+        EXPECT_GT(a_error, 0) << "the single-precision loops did not run";
+        EXPECT_GT(walls_with_rates, 0u) << "the walls' rows (continuity's own kernel lookups)";
+    }
+}
+
+// The pressure force of a pair is equal and opposite (the anti-symmetrised
+// form), so with every point fluid and no gravity sum_i m_i a_i = 0: to
+// rounding of the double sums (1e-12 of sum m|a|), and of the single
+// ones (1e-7: each pair's two halves are rounded apart; 3e-9 measured).
+TEST(FluidRates, PressureForcesBalanceInBothPrecisions) {
+    for (const Precision precision : {Precision::Double, Precision::Single}) {
+        Block block;
+        const Rates r = rates(block, precision, 0.1);
+        const double* m = block.store.scalar(field::mass);
+        Eigen::Vector3d total = Eigen::Vector3d::Zero();
+        double scale = 0;
+        for (std::size_t i = 0; i < r.acceleration.size(); ++i) {
+            total += m[i] * r.acceleration[i];
+            scale += m[i] * r.acceleration[i].norm();
+        }
+        const bool single = precision == Precision::Single;
+        std::printf("%s: |sum m a| %.3g against sum m|a| %.3g\n", single ? "single" : "double",
+                    total.norm(), scale);
+        EXPECT_LT(total.norm(), (single ? 1e-7 : 1e-12) * scale);
+    }
+}
+
+}  // namespace
