@@ -12,6 +12,12 @@ build's median to the first build's.
         --threads 2 --runs 10 -- scenes/surfing/surfing.json \\
         --from R/final.checkpoint --steps 60 --warmup 10
 
+A --build may carry options of its own after the executable, quoted as one
+argument, to compare settings of one build (they go after the bench's own):
+
+    tools/compare_builds.py --build build/bin/swell \
+        --build "build/bin/swell --set /fluid/precision=single" -- SCENE ...
+
 A build of an older commit for comparison: `git worktree add /tmp/old REV`,
 then `cmake -S /tmp/old -B /tmp/old-build -G Ninja -DSWELL_BUILD_TESTS=OFF`
 and `cmake --build /tmp/old-build` (each build finds its plugins by its own
@@ -20,15 +26,17 @@ absolute paths, so the two never mix).
 import argparse
 import json
 import os
+import shlex
 import statistics
 import subprocess
 import sys
 
 
-def bench(binary, threads, arguments):
+def bench(build, threads, arguments):
     """One `swell bench --json` run: (particle-steps per second, {phase: share %})."""
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
-    done = subprocess.run([binary, "bench"] + arguments + ["--json"], env=env,
+    binary, *own = shlex.split(build)
+    done = subprocess.run([binary, "bench"] + arguments + own + ["--json"], env=env,
                           capture_output=True, text=True)
     if done.returncode != 0:
         sys.exit(f"{binary} bench failed ({done.returncode}):\n{done.stderr.strip()}")
@@ -41,7 +49,8 @@ def bench(binary, threads, arguments):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", action="append", required=True,
-                        help="a swell executable; give two or more, the first is the reference")
+                        help="a swell executable, with options of its own if quoted with it; "
+                             "give two or more, the first is the reference")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--runs", type=int, default=6, help="runs of each build")
     parser.add_argument("bench", nargs=argparse.REMAINDER,

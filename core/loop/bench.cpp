@@ -33,6 +33,8 @@ BenchReport bench_scene(LoadedScene& scene, const BenchOptions& options) {
 
     BenchReport r;
     r.scene = scene.resolved["name"].get<std::string>();
+    if (scene.resolved.contains("fluid"))
+        r.precision = scene.resolved["fluid"]["precision"].get<std::string>();
 #ifdef _OPENMP
     r.threads = omp_get_max_threads();
 #endif
@@ -59,6 +61,8 @@ std::string format_report(const BenchReport& r) {
         text += line;
     };
     add("scene                     %s\n", r.scene.c_str());
+    if (!r.precision.empty())
+        add("pair sums precision       %s\n", r.precision.c_str());
     add("threads                   %d\n", r.threads);
     add("points (mean)             %.0f\n", r.mean_points);
     add("steps                     %lld\n", static_cast<long long>(r.steps));
@@ -81,6 +85,7 @@ std::string format_report(const BenchReport& r) {
 
 Json report_json(const BenchReport& r) {
     return Json{{"scene", r.scene},
+                {"precision", r.precision},
                 {"threads", r.threads},
                 {"mean_points", r.mean_points},
                 {"steps", r.steps},

@@ -20,6 +20,7 @@ struct BenchOptions {
 
 struct BenchReport {
     std::string scene;
+    std::string precision;  // of the pair sums (/fluid/precision); empty without a fluid
     int threads = 1;
     std::int64_t steps = 0;
     double mean_points = 0;  // points in the store, mean over the measured steps
