@@ -275,9 +275,10 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
         return;
     }
     if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-        throw std::runtime_error("single-precision pair sums index points with signed 32-bit "
-                                 "integers: " +
-                                 std::to_string(n) + " points are too many (use double)");
+        throw std::runtime_error(
+            "single-precision pair sums index points with signed 32-bit "
+            "integers: " +
+            std::to_string(n) + " points are too many (use double)");
     SinglePrecisionCopies& c = terms.single;
     std::array<ColumnCopy, 9> columns{};
     std::size_t count = 0;

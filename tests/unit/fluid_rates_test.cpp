@@ -156,9 +156,10 @@ TEST(FluidRates, SinglePrecisionSumsAgreeWithDouble) {
             if (a.store.kind()[i] == Kind::Wall && d.density_rate[i] != 0)
                 ++walls_with_rates;
         }
-        std::printf("alpha %.1f: largest |a| %.4g, difference %.3g; largest |drho/dt| %.4g, "
-                    "difference %.3g\n",
-                    alpha, a_scale, a_error, rho_scale, rho_error);
+        std::printf(
+            "alpha %.1f: largest |a| %.4g, difference %.3g; largest |drho/dt| %.4g, "
+            "difference %.3g\n",
+            alpha, a_scale, a_error, rho_scale, rho_error);
         EXPECT_LT(a_error, 2e-5 * a_scale);
         EXPECT_LT(rho_error, 2e-5 * rho_scale);
         EXPECT_GT(a_error, 0) << "the single-precision loops did not run";

@@ -180,7 +180,9 @@ static void expect_hydrostatic_tank(const std::vector<std::string>& sets) {
     EXPECT_LT(late, 1e-3 * 98.0);
 }
 
-TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) { expect_hydrostatic_tank({}); }
+TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) {
+    expect_hydrostatic_tank({});
+}
 
 // The same bounds with the pair sums in single precision (/fluid/precision):
 // their rounding (1e-7 of a term) is far below the 1% the bounds allow.
