@@ -193,8 +193,8 @@ Real* per_point(std::vector<Real>& out, std::size_t n, Factor factor) {
     return o;
 }
 
-// Single-precision copies of columns, in one pass over the points: to[c][i]
-// = from[c][i] for the first `count` pairs (resized to n, kept between steps).
+// Single-precision copies of the first `count` columns, in one pass over the
+// points: to[c][i] = from[c][i] (each `to` resized to n, kept between steps).
 struct ColumnCopy {
     std::vector<float>* to;
     const double* from;
@@ -278,7 +278,7 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
         throw std::runtime_error(
             "single-precision pair sums index points with signed 32-bit "
             "integers: " +
-            std::to_string(n) + " points are too many (use double)");
+            std::to_string(n) + " points are too many for them (use /fluid/precision double)");
     SinglePrecisionCopies& c = terms.single;
     std::array<ColumnCopy, 9> columns{};
     std::size_t count = 0;

@@ -44,9 +44,8 @@ class KernelTable {
     // pairs), in double or single precision: no range test, so the loops over
     // neighbours have no branch. A pair just inside the radius may round to
     // k = intervals, which the table's padding (two entries past the end,
-    // both 0) covers. A pair loop copies this before its loop, so that the
-    // samples' address is a register and each lookup one gather with 32-bit
-    // indices (through the table object the compiler formed 64-bit addresses).
+    // both 0) covers. A pair loop takes this small value (the samples of its
+    // precision and 1/dr) once, before its loop.
     template <class Real>
     struct GradientFactor {
         const Real* samples;
@@ -55,8 +54,7 @@ class KernelTable {
             const Real x = r * inverse_dr;
             const int k = static_cast<int>(x);
             const Real t = x - static_cast<Real>(k);
-            const Real below = samples[k], above = (samples + 1)[k];
-            return below + t * (above - below);
+            return samples[k] + t * (samples[k + 1] - samples[k]);
         }
     };
     template <class Real>

@@ -37,7 +37,10 @@ for try in 1 2 3 4 5; do
   "$swell" sweep sweep.json --out s --quiet 2>s.err &
   pid=$!
   deadline=$((SECONDS + 120))
-  while kill -0 $pid 2>/dev/null && ! ls s/long/rolling_*.checkpoint >/dev/null 2>&1; do
+  # compgen tests the glob itself: `ls` of its expansion fails whenever the
+  # run rotates a rolling checkpoint away in between (every 10 steps, a few
+  # milliseconds on a fast machine), which made every try miss.
+  while kill -0 $pid 2>/dev/null && ! compgen -G "s/long/rolling_*.checkpoint" >/dev/null; do
     [ $SECONDS -lt $deadline ] || fail "no rolling checkpoint of the long member after 120 s"
     sleep 0.01
   done

@@ -15,8 +15,9 @@ target_link_libraries(unit_tests PRIVATE swell_core GTest::gtest_main)
 # kernel_test.cpp loads the real kernel and eos plugins from the build's plugin folder.
 target_compile_definitions(unit_tests PRIVATE SWELL_TEST_PLUGIN_DIR="${SWELL_PLUGIN_OUTPUT_DIRECTORY}")
 add_dependencies(unit_tests kernels eos)
-gtest_discover_tests(unit_tests TEST_FILTER "-CellList.*")
-# The neighbour list is built by an OpenMP loop: checked against brute force on
+gtest_discover_tests(unit_tests TEST_FILTER "-CellList.*:FluidRates.*")
+# The neighbour list and the fluid's pair passes are OpenMP loops: checked (the
+# list against brute force, the passes' two precisions against each other) on
 # 2 threads, and under ThreadSanitizer in its build (label threaded).
-gtest_discover_tests(unit_tests TEST_FILTER "CellList.*"
+gtest_discover_tests(unit_tests TEST_FILTER "CellList.*:FluidRates.*"
   PROPERTIES LABELS threaded ENVIRONMENT "${SWELL_THREADED_TEST_ENVIRONMENT}")
