@@ -22,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 
+import chart_common
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 A = 0.1  # the column's width in the scenes [m]
 G = 9.81
@@ -98,11 +100,8 @@ def main():
     ap.add_argument("--from-csv", help="replot from the CSV a previous run wrote, without running")
     args = ap.parse_args()
     if args.from_csv:
-        with open(args.from_csv) as f:
-            rows = [dict(r, dimension=int(r["dimension"]), wall_seconds=float(r["wall_seconds"]),
-                         max_front_error=float(r["max_front_error"]),
-                         difference_from_finest=float(r["difference_from_finest"]))
-                    for r in csv.DictReader(f)]
+        rows = chart_common.read_rows(args.from_csv, ["dimension", "wall_seconds", "max_front_error",
+                                                      "difference_from_finest"])
         plot(rows, args.out, args.threads)
         return
 
@@ -119,23 +118,15 @@ def main():
     for r in rows:
         r["difference_from_finest"] = difference(fronts[r["label"]], fronts[REFERENCE])
 
-    base = os.path.splitext(args.out)[0]
-    with open(base + ".csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    chart_common.write_rows(rows, args.out)
     plot(rows, args.out, args.threads)
 
 
 def plot(rows, out, threads):
-    base = os.path.splitext(out)[0]
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.8))
+    fig, (ax, bx) = chart_common.two_panels()
     for k, r in enumerate(rows):  # one colour per configuration in both panels
         marker = "o" if r["dimension"] == 2 else "s"
-        style = dict(color=f"C{k % 10}", markerfacecolor="none" if "single" in r["label"] else f"C{k % 10}")
+        style = chart_common.style(k, r["label"])
         ax.semilogx(r["wall_seconds"], 100 * r["max_front_error"], marker, label=r["label"], **style)
         if r["label"] != REFERENCE:
             bx.loglog(r["wall_seconds"], 100 * r["difference_from_finest"], marker, **style)
@@ -149,10 +140,7 @@ def plot(rows, out, threads):
     for a in (ax, bx):
         a.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7)
-    fig.suptitle("Dam break: accuracy against cost")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"wrote {out} and {base}.csv")
+    chart_common.save(fig, out, "Dam break: accuracy against cost")
 
 
 if __name__ == "__main__":

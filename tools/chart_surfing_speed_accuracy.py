@@ -22,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 
+import chart_common
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(ROOT, "scenes", "surfing", "surfing_quick.json")
 REFERENCE = "spacing 0.02"
@@ -69,11 +71,8 @@ def main():
     ap.add_argument("--from-csv", help="replot from the CSV a previous run wrote, without running")
     args = ap.parse_args()
     if args.from_csv:
-        with open(args.from_csv) as f:
-            rows = [dict(r, wall_seconds=float(r["wall_seconds"]),
-                         mean_tracking_error=float(r["mean_tracking_error"]),
-                         difference_from_finest=float(r["difference_from_finest"]))
-                    for r in csv.DictReader(f)]
+        rows = chart_common.read_rows(args.from_csv, ["wall_seconds", "mean_tracking_error",
+                                                      "difference_from_finest"])
         plot(rows, args.out, args.threads)
         return
 
@@ -93,22 +92,14 @@ def main():
     for r in rows:
         r["difference_from_finest"] = difference(series[r["label"]], series[REFERENCE])
 
-    base = os.path.splitext(args.out)[0]
-    with open(base + ".csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    chart_common.write_rows(rows, args.out)
     plot(rows, args.out, args.threads)
 
 
 def plot(rows, out, threads):
-    base = os.path.splitext(out)[0]
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.8))
+    fig, (ax, bx) = chart_common.two_panels()
     for k, r in enumerate(rows):
-        style = dict(color=f"C{k % 10}", markerfacecolor="none" if "single" in r["label"] else f"C{k % 10}")
+        style = chart_common.style(k, r["label"])
         ax.semilogx(r["wall_seconds"], 100 * r["mean_tracking_error"], "o", label=r["label"], **style)
         if r["label"] != REFERENCE:
             bx.semilogx(r["wall_seconds"], 100 * r["difference_from_finest"], "o", **style)
@@ -120,10 +111,7 @@ def plot(rows, out, threads):
     bx.set_ylabel("mean |Z - Z_fine| [cm]")
     bx.set_title(f"against the finest run ({REFERENCE})", fontsize=10)
     ax.legend(fontsize=7)
-    fig.suptitle("Surfing (quick channel, 1.5 s under control): accuracy against cost")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"wrote {out} and {base}.csv")
+    chart_common.save(fig, out, "Surfing (quick channel, 1.5 s under control): accuracy against cost")
 
 
 if __name__ == "__main__":
