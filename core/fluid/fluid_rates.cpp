@@ -20,24 +20,6 @@ void update_pressure(ParticleStore& particles, const EquationOfState& eos) {
 
 namespace {
 
-// The minimum image in the precision of the sums (for double exactly
-// MinimumImage::apply).
-template <class Real>
-struct Image {
-    Real period[3], inverse[3];
-    explicit Image(const MinimumImage& m) {
-        for (int d = 0; d < 3; ++d) {
-            period[d] = static_cast<Real>(m.period[d]);
-            inverse[d] = static_cast<Real>(m.inverse[d]);
-        }
-    }
-    void apply(Real& dx, Real& dy, Real& dz) const {
-        dx -= period[0] * std::nearbyint(dx * inverse[0]);
-        dy -= period[1] * std::nearbyint(dy * inverse[1]);
-        dz -= period[2] * std::nearbyint(dz * inverse[2]);
-    }
-};
-
 // A neighbour's index as the gathers take it: in single precision signed
 // 32-bit, so that one instruction gathers 16 floats (64-bit indices hold 8);
 // compute_accelerations checks that the points fit.
@@ -67,7 +49,7 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const VectorColumns a = particles.vector(field::acceleration);
     const Kind* kind = particles.kind();
-    const Image<Real> image(neighbours.image());
+    const MinimumImageOf<Real> image = neighbours.image().template in<Real>();
     const Real two_alpha_c_h =
         static_cast<Real>(2 * viscosity.alpha * viscosity.sound_speed * viscosity.h);
     const Real eta2 = static_cast<Real>(0.01 * viscosity.h * viscosity.h);
@@ -129,7 +111,8 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
 template <int Dimension, bool factor_given, class Real>
 Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const KernelTable& kernel,
                     const ContinuityArrays<Real>& in, const Real* given) {
-    const Image<Real> image(neighbours.image());  // a copy: no aliasing with the sums
+    // A copy: no aliasing with the sums.
+    const MinimumImageOf<Real> image = neighbours.image().template in<Real>();
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real* m_over_rho = in.m_over_rho;

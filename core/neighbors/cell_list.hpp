@@ -26,17 +26,32 @@ namespace swell {
 
 // r_i - r_j on periodic axes: the nearest image (periods of at least three
 // support radii, so there is only one image within the support).
-struct MinimumImage {
+// In the precision of the sums that use it (double; float for the
+// single-precision pair sums, from in<float>()).
+template <class Real>
+struct MinimumImageOf {
     // inverse = 0 on a closed axis, so that apply() has no branch (the pair
     // loops vectorise) and leaves that axis alone: nearbyint(0) = 0.
-    double period[3] = {0, 0, 0}, inverse[3] = {0, 0, 0};
+    Real period[3] = {0, 0, 0}, inverse[3] = {0, 0, 0};
 
-    void apply(double& dx, double& dy, double& dz) const {
+    void apply(Real& dx, Real& dy, Real& dz) const {
         dx -= period[0] * std::nearbyint(dx * inverse[0]);
         dy -= period[1] * std::nearbyint(dy * inverse[1]);
         dz -= period[2] * std::nearbyint(dz * inverse[2]);
     }
+
+    // The same image in another precision.
+    template <class Other>
+    MinimumImageOf<Other> in() const {
+        MinimumImageOf<Other> m;
+        for (int d = 0; d < 3; ++d) {
+            m.period[d] = static_cast<Other>(period[d]);
+            m.inverse[d] = static_cast<Other>(inverse[d]);
+        }
+        return m;
+    }
 };
+using MinimumImage = MinimumImageOf<double>;
 
 class CellList {
   public:

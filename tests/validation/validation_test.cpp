@@ -263,6 +263,9 @@ TEST(DamBreak, Front2dInSinglePrecisionFollowsMartinMoyceAsDoubleDoes) {
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
     EXPECT_NEAR(c.worst_error, d.worst_error, 0.01);
     EXPECT_NEAR(c.worst_shifted_error, d.worst_shifted_error, 0.01);
+    // Runs are deterministic: the same front to the last bit would mean the
+    // scene's /fluid/precision never reached the pair loops.
+    EXPECT_NE(c.worst_error, d.worst_error);
 }
 
 // The same column in 3D at coarse resolution (a / 10), to T = 3.
