@@ -1,5 +1,6 @@
 #include "swell/particle_store.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
@@ -173,27 +174,38 @@ std::size_t ParticleStore::add_points(std::size_t n, Kind kind) {
 
 std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& remove) {
     const std::size_t n = size();
-    std::vector<char> drop(n);
-    std::size_t kept = 0, first = n;
-    for (std::size_t i = 0; i < n; ++i) {
-        drop[i] = remove(i) ? 1 : 0;
-        kept += drop[i] ? 0 : 1;
-        if (drop[i] && first == n)
-            first = i;
-    }
-    if (kept == n)
-        return 0;
-    // Points before the first removed one stay where they are. With the store
-    // in cell order, the points boundaries remove (past a face) sit together,
-    // often near the end, so this skips most of every column.
-    std::vector<std::size_t> source;  // the kept points from `first` on, in order
-    source.reserve(kept - first);
-    for (std::size_t i = first; i < n; ++i)
-        if (!drop[i])
-            source.push_back(i);
+    // The kept points as runs [begin, end) of consecutive indices: boundaries
+    // remove a few points a step, scattered through the store (past a face
+    // here and there), so every column is moved in a few long block copies,
+    // not point by point.
+    struct Run {
+        std::size_t begin, end;
+    };
+    std::vector<Run> kept_runs;
+    std::size_t kept = 0, run_begin = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (remove(i)) {
+            if (i > run_begin)
+                kept_runs.push_back({run_begin, i});
+            run_begin = i + 1;
+        }
+    if (run_begin == 0)
+        return 0;  // nothing removed
+    if (n > run_begin)
+        kept_runs.push_back({run_begin, n});
+    for (const Run& r : kept_runs)
+        kept += r.end - r.begin;
+    // Points before the first removed one stay where they are; each later
+    // run moves down onto the gap before it (memmove: the ranges may overlap).
     auto compact = [&](auto& values) {
-        for (std::size_t k = 0; k < source.size(); ++k)  // source[k] >= first + k: in place
-            values[first + k] = values[source[k]];
+        std::size_t to = 0;
+        for (const Run& r : kept_runs) {
+            if (r.begin != to)
+                std::copy(values.begin() + static_cast<std::ptrdiff_t>(r.begin),
+                          values.begin() + static_cast<std::ptrdiff_t>(r.end),
+                          values.begin() + static_cast<std::ptrdiff_t>(to));
+            to += r.end - r.begin;
+        }
         values.resize(kept);
     };
     compact(kind_);
