@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -186,6 +187,37 @@ TEST(ParticleStore, RemoveIfKeepsOrderOfTheRemainingPoints) {
         EXPECT_EQ(tag[k], 100.0 + static_cast<double>(old));
         EXPECT_EQ(store.vector("position")[1][k], -static_cast<double>(old));
         EXPECT_EQ(store.kind()[k], old % 3 == 0 ? Kind::Wall : Kind::Fluid);
+    }
+}
+
+// remove_if moves the kept points in runs: random removals (runs of every
+// length, at both ends) against the points kept one by one.
+TEST(ParticleStore, RemoveIfMatchesKeepingPointsOneByOne) {
+    std::mt19937 random(2024);
+    for (int trial = 0; trial < 50; ++trial) {
+        ParticleStore store(2);
+        store.declare_scalar("tag");
+        const std::size_t n = 1 + random() % 300;
+        store.add_points(n, Kind::Fluid);
+        for (std::size_t i = 0; i < n; ++i)
+            store.scalar("tag")[i] = static_cast<double>(i) + 0.5;
+        const double share = (trial % 5) / 4.0;  // none, a quarter, ..., all removed
+        std::vector<char> drop(n);
+        std::vector<double> kept_tags;
+        std::vector<std::uint64_t> kept_ids;
+        for (std::size_t i = 0; i < n; ++i) {
+            drop[i] = std::uniform_real_distribution<double>(0, 1)(random) < share;
+            if (!drop[i]) {
+                kept_tags.push_back(static_cast<double>(i) + 0.5);
+                kept_ids.push_back(store.id()[i]);
+            }
+        }
+        EXPECT_EQ(store.remove_if([&](std::size_t i) { return drop[i] != 0; }),
+                  n - kept_tags.size());
+        ASSERT_EQ(store.size(), kept_tags.size());
+        EXPECT_EQ(std::vector<double>(store.scalar("tag"), store.scalar("tag") + store.size()),
+                  kept_tags);
+        EXPECT_EQ(std::vector<std::uint64_t>(store.id(), store.id() + store.size()), kept_ids);
     }
 }
 
