@@ -20,6 +20,22 @@ void update_pressure(ParticleStore& particles, const EquationOfState& eos) {
 
 namespace {
 
+// The lanes of one vector register of Real, the simdlen of the pair loops.
+// Left to itself GCC vectorises them by their narrowest type, the 32-bit
+// neighbour index: 16 lanes, so a double loop works on pairs of registers,
+// runs out of registers, and leaves up to 15 pairs of a row (rows here are
+// 25-40 long) to scalar code. One register's worth measured 16% faster for
+// the forces pass and 32% for continuity (docs/performance.md).
+#if defined(__AVX512F__)
+constexpr int vector_bytes = 64;
+#elif defined(__AVX__)
+constexpr int vector_bytes = 32;
+#else
+constexpr int vector_bytes = 16;
+#endif
+template <class Real>
+constexpr int lanes = vector_bytes / static_cast<int>(sizeof(Real));
+
 // A neighbour's index as the gathers take it: in single precision signed
 // 32-bit, so that one instruction gathers 16 floats (64-bit indices hold 8);
 // compute_accelerations checks that the points fit.
@@ -76,7 +92,7 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         Real* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
         // Vectorised across neighbours (gathers); the sums are then formed in
         // a fixed order of lanes, the same for any number of threads.
-#pragma omp simd reduction(+ : ax, ay, az)
+#pragma omp simd simdlen(lanes <Real>) reduction(+ : ax, ay, az)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
             Real dx = xi - x0[j], dy = yi - x1[j];
@@ -123,7 +139,7 @@ Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const Kernel
     const std::uint32_t* list = neighbours.begin(i);
     const std::ptrdiff_t count = neighbours.end(i) - list;
     const Real* factor = factor_given ? given + neighbours.first_pair(i) : nullptr;
-#pragma omp simd reduction(+ : sum)
+#pragma omp simd simdlen(lanes <Real>) reduction(+ : sum)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
         const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
         Real dx = xi - x0[j], dy = yi - x1[j];
