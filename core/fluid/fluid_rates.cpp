@@ -24,8 +24,8 @@ namespace {
 // Left to itself GCC vectorises them by their narrowest type, the 32-bit
 // neighbour index: 16 lanes, so a double loop works on pairs of registers,
 // runs out of registers, and leaves up to 15 pairs of a row (rows here are
-// 25-40 long) to scalar code. One register's worth measured 16% faster for
-// the forces pass and 32% for continuity (docs/performance.md).
+// 25-40 long) to scalar code. One register's worth took 12% off the forces
+// pass and 14% off continuity (docs/performance.md, item 12).
 #if defined(__AVX512F__)
 constexpr int vector_bytes = 64;
 #elif defined(__AVX__)
@@ -34,7 +34,7 @@ constexpr int vector_bytes = 32;
 constexpr int vector_bytes = 16;
 #endif
 template <class Real>
-constexpr int lanes = vector_bytes / static_cast<int>(sizeof(Real));
+constexpr int lanes_of = vector_bytes / static_cast<int>(sizeof(Real));
 
 // A neighbour's index as the gathers take it: in single precision signed
 // 32-bit, so that one instruction gathers 16 floats (64-bit indices hold 8);
@@ -66,6 +66,7 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
     const VectorColumns a = particles.vector(field::acceleration);
     const Kind* kind = particles.kind();
     const MinimumImageOf<Real> image = neighbours.image().template in<Real>();
+    constexpr int lanes = lanes_of<Real>;
     const Real two_alpha_c_h =
         static_cast<Real>(2 * viscosity.alpha * viscosity.sound_speed * viscosity.h);
     const Real eta2 = static_cast<Real>(0.01 * viscosity.h * viscosity.h);
@@ -92,7 +93,7 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         Real* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
         // Vectorised across neighbours (gathers); the sums are then formed in
         // a fixed order of lanes, the same for any number of threads.
-#pragma omp simd simdlen(lanes <Real>) reduction(+ : ax, ay, az)
+#pragma omp simd simdlen(lanes) reduction(+ : ax, ay, az)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
             Real dx = xi - x0[j], dy = yi - x1[j];
@@ -129,6 +130,7 @@ Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const Kernel
                     const ContinuityArrays<Real>& in, const Real* given) {
     // A copy: no aliasing with the sums.
     const MinimumImageOf<Real> image = neighbours.image().template in<Real>();
+    constexpr int lanes = lanes_of<Real>;
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real* m_over_rho = in.m_over_rho;
@@ -139,7 +141,7 @@ Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const Kernel
     const std::uint32_t* list = neighbours.begin(i);
     const std::ptrdiff_t count = neighbours.end(i) - list;
     const Real* factor = factor_given ? given + neighbours.first_pair(i) : nullptr;
-#pragma omp simd simdlen(lanes <Real>) reduction(+ : sum)
+#pragma omp simd simdlen(lanes) reduction(+ : sum)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
         const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
         Real dx = xi - x0[j], dy = yi - x1[j];

@@ -182,19 +182,19 @@ std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& rem
         std::size_t begin, end;
     };
     std::vector<Run> kept_runs;
-    std::size_t kept = 0, run_begin = 0;
+    std::size_t removed = 0, run_begin = 0;
     for (std::size_t i = 0; i < n; ++i)
         if (remove(i)) {
             if (i > run_begin)
                 kept_runs.push_back({run_begin, i});
             run_begin = i + 1;
+            ++removed;
         }
-    if (run_begin == 0)
-        return 0;  // nothing removed
+    if (removed == 0)
+        return 0;
     if (n > run_begin)
         kept_runs.push_back({run_begin, n});
-    for (const Run& r : kept_runs)
-        kept += r.end - r.begin;
+    const std::size_t kept = n - removed;
     // Points before the first removed one stay where they are; each later
     // run moves down onto the gap before it (memmove: the ranges may overlap).
     auto compact = [&](auto& values) {
@@ -211,7 +211,7 @@ std::size_t ParticleStore::remove_if(const std::function<bool(std::size_t)>& rem
     compact(kind_);
     compact(id_);
     for_each_column_in_parallel(columns_, compact);
-    return n - kept;
+    return removed;
 }
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
