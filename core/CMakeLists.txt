@@ -21,6 +21,9 @@ add_library(swell_core SHARED
   fluid/kernel_table.cpp
   fluid/fluid_rates.cpp
   fluid/leapfrog.cpp
+  walls/wall_crossings.cpp
+  walls/extrapolated_wall_pressure.cpp
+  walls/wall_contact.cpp
   loop/simulation.cpp
   rigid/body_geometry.cpp
   rigid/rigid_coupling.cpp

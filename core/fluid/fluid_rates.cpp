@@ -48,11 +48,31 @@ struct ForceArrays {
     const Real *x[3], *u[3], *rho, *m, *p_over_rho2;
 };
 
-// What continuity reads (u the half-step velocities).
+// What continuity reads (u the half-step velocities; rho and fluid, 1 for a
+// fluid point and 0 otherwise, only with density diffusion).
 template <class Real>
 struct ContinuityArrays {
     const Real *x[3], *u[3], *m_over_rho;
+    const Real *rho = nullptr, *fluid = nullptr;
 };
+
+// Density diffusion's constants in the precision of the sums: 2 delta h c0,
+// and rho0 g / c0^2 for Fourtakas's hydrostatic part (0 for Molteni's).
+template <class Real>
+struct DiffusionConstants {
+    Real two_delta_h_c = 0;
+    Real hydrostatic[3] = {0, 0, 0};
+};
+template <class Real>
+DiffusionConstants<Real> constants_of(const DensityDiffusion& d) {
+    DiffusionConstants<Real> k;
+    k.two_delta_h_c = static_cast<Real>(2 * d.delta * d.h * d.sound_speed);
+    if (d.type == DensityDiffusion::Type::Fourtakas)
+        for (int a = 0; a < 3; ++a)
+            k.hydrostatic[a] =
+                static_cast<Real>(d.rest_density * d.gravity[a] / (d.sound_speed * d.sound_speed));
+    return k;
+}
 
 // The pair loop of pass 1, compiled for each dimension, with and without the
 // viscosity term (a scene pays in the hot loop only for what it uses), and in
@@ -124,46 +144,60 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
 
 // One point's continuity sum, sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij, with
 // F(r_ij) either taken from the forces pass (a fluid point's row) or
-// evaluated here (a wall's row, which the forces pass does not visit).
-template <int Dimension, bool factor_given, class Real>
+// evaluated here (a wall's row, which the forces pass does not visit); with
+// diffusion, the density-diffusion term over the fluid neighbours divided by
+// rho_i (the caller multiplies the sum by rho_i).
+template <int Dimension, bool factor_given, bool diffusion, class Real>
 Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const KernelTable& kernel,
-                    const ContinuityArrays<Real>& in, const Real* given) {
+                    const ContinuityArrays<Real>& in, const Real* given,
+                    const DiffusionConstants<Real>& k) {
     // A copy: no aliasing with the sums.
     const MinimumImageOf<Real> image = neighbours.image().template in<Real>();
     constexpr int lanes = lanes_of<Real>;
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real* m_over_rho = in.m_over_rho;
+    const Real *rho = in.rho, *fluid = in.fluid;
     const KernelTable::GradientFactor<Real> gradient_factor = kernel.gradient_factor<Real>();
     const Real xi = x0[i], yi = x1[i], zi = Dimension == 3 ? x2[i] : Real(0);
     const Real ui = u0[i], vi = u1[i], wi = Dimension == 3 ? u2[i] : Real(0);
-    Real sum = 0;
+    const Real rho_i = diffusion ? rho[i] : Real(0);
+    const Real gx = k.hydrostatic[0], gy = k.hydrostatic[1], gz = k.hydrostatic[2];
+    Real sum = 0, spread = 0;
     const std::uint32_t* list = neighbours.begin(i);
     const std::ptrdiff_t count = neighbours.end(i) - list;
     const Real* factor = factor_given ? given + neighbours.first_pair(i) : nullptr;
-#pragma omp simd simdlen(lanes) reduction(+ : sum)
-    for (std::ptrdiff_t k = 0; k < count; ++k) {
-        const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
+#pragma omp simd simdlen(lanes) reduction(+ : sum, spread)
+    for (std::ptrdiff_t kk = 0; kk < count; ++kk) {
+        const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[kk]);
         Real dx = xi - x0[j], dy = yi - x1[j];
         Real dz = Dimension == 3 ? zi - x2[j] : Real(0);
         image.apply(dx, dy, dz);
         Real f;
         if constexpr (factor_given)
-            f = factor[k];
+            f = factor[kk];
         else
             f = gradient_factor(std::sqrt(dx * dx + dy * dy + dz * dz));
         Real dot = (ui - u0[j]) * dx + (vi - u1[j]) * dy;
         if constexpr (Dimension == 3)
             dot += (wi - u2[j]) * dz;
         sum += m_over_rho[j] * f * dot;
+        if constexpr (diffusion) {
+            // x_j - x_i = -(dx, dy, dz): the hydrostatic rho_j - rho_i.
+            const Real hydrostatic = -(gx * dx + gy * dy + (Dimension == 3 ? gz * dz : Real(0)));
+            spread -= fluid[j] * (rho[j] - rho_i - hydrostatic) * f * m_over_rho[j];
+        }
     }
+    if constexpr (diffusion)
+        return sum + k.two_delta_h_c * spread / rho_i;
     return sum;
 }
 
-template <int Dimension, class Real>
+template <int Dimension, bool diffusion, class Real>
 void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
                    const KernelTable& kernel, bool walls_by_continuity,
-                   const ContinuityArrays<Real>& in, const Real* fluid_factors) {
+                   const ContinuityArrays<Real>& in, const Real* fluid_factors,
+                   const DiffusionConstants<Real>& k) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const double* rho = particles.scalar(field::density);
     double* drho = particles.scalar(field::density_rate);
@@ -173,11 +207,11 @@ void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t p = static_cast<std::size_t>(i);
         if (kind[i] == Kind::Fluid)
-            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, true>(
-                                   p, neighbours, kernel, in, fluid_factors));
+            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, true, diffusion>(
+                                   p, neighbours, kernel, in, fluid_factors, k));
         else if (kind[i] == Kind::Wall && walls_by_continuity)
-            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, false, Real>(
-                                   p, neighbours, kernel, in, nullptr));
+            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, false, false, Real>(
+                                   p, neighbours, kernel, in, nullptr, k));
         else
             drho[i] = 0;
     }
@@ -243,11 +277,25 @@ void run_accelerations(ParticleStore& particles, const NeighbourList& neighbours
 template <class Real>
 void run_density_rates(ParticleStore& particles, const NeighbourList& neighbours,
                        const KernelTable& kernel, bool walls_by_continuity,
-                       const ContinuityArrays<Real>& in, const Real* factors) {
-    if (particles.dimension() == 3)
-        density_rates<3>(particles, neighbours, kernel, walls_by_continuity, in, factors);
-    else
-        density_rates<2>(particles, neighbours, kernel, walls_by_continuity, in, factors);
+                       const ContinuityArrays<Real>& in, const Real* factors,
+                       const DensityDiffusion& diffusion) {
+    const DiffusionConstants<Real> k = constants_of<Real>(diffusion);
+    const bool on = diffusion.type != DensityDiffusion::Type::None;
+    if (particles.dimension() == 3) {
+        if (on)
+            density_rates<3, true>(particles, neighbours, kernel, walls_by_continuity, in, factors,
+                                   k);
+        else
+            density_rates<3, false>(particles, neighbours, kernel, walls_by_continuity, in, factors,
+                                    k);
+    } else {
+        if (on)
+            density_rates<2, true>(particles, neighbours, kernel, walls_by_continuity, in, factors,
+                                   k);
+        else
+            density_rates<2, false>(particles, neighbours, kernel, walls_by_continuity, in, factors,
+                                    k);
+    }
 }
 
 }  // namespace
@@ -307,13 +355,17 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
 }
 
 void compute_density_rates(ParticleStore& particles, const NeighbourList& neighbours,
-                           const KernelTable& kernel, bool walls_by_continuity, PairTerms& terms) {
+                           const KernelTable& kernel, bool walls_by_continuity, PairTerms& terms,
+                           const DensityDiffusion& diffusion) {
     const std::size_t n = particles.size();
     const double* rho = particles.scalar(field::density);
     const double* m = particles.scalar(field::mass);
+    const Kind* kind = particles.kind();
     const ConstVectorColumns x = std::as_const(particles).vector(field::position);
     const ConstVectorColumns u = std::as_const(particles).vector(field::velocity_half);
     auto m_over_rho = [&](std::ptrdiff_t i) { return m[i] / rho[i]; };
+    auto is_fluid = [&](std::ptrdiff_t i) { return kind[i] == Kind::Fluid ? 1.0 : 0.0; };
+    const bool diffusive = diffusion.type != DensityDiffusion::Type::None;
 
     // The fluid rows' F(r) from the forces pass of this step, over this neighbour list.
     const std::size_t factors = terms.precision == Precision::Double
@@ -323,27 +375,38 @@ void compute_density_rates(ParticleStore& particles, const NeighbourList& neighb
         throw std::logic_error("compute_density_rates before compute_accelerations");
 
     if (terms.precision == Precision::Double) {
-        const ContinuityArrays<double> in{{x.c[0], x.c[1], x.c[2]},
-                                          {u.c[0], u.c[1], u.c[2]},
-                                          per_point(terms.mass_over_density, n, m_over_rho)};
+        ContinuityArrays<double> in{{x.c[0], x.c[1], x.c[2]},
+                                    {u.c[0], u.c[1], u.c[2]},
+                                    per_point(terms.mass_over_density, n, m_over_rho)};
+        if (diffusive) {
+            in.rho = rho;
+            in.fluid = per_point(terms.fluid, n, is_fluid);
+        }
         run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
-                          terms.gradient_factor.data());
+                          terms.gradient_factor.data(), diffusion);
         return;
     }
     // The positions' copies are the forces pass's: the points have not moved since.
     SinglePrecisionCopies& c = terms.single;
-    std::array<ColumnCopy, 3> columns{};
+    std::array<ColumnCopy, 4> columns{};
+    std::size_t count = 0;
     for (int d = 0; d < particles.dimension(); ++d)
-        columns[static_cast<std::size_t>(d)] = {&c.velocity[d], u.c[d]};
-    copy_in_single(columns, static_cast<std::size_t>(particles.dimension()), n);
+        columns[count++] = {&c.velocity[d], u.c[d]};
+    if (diffusive)
+        columns[count++] = {&c.density, rho};
+    copy_in_single(columns, count, n);
     ContinuityArrays<float> in{};
     for (int d = 0; d < particles.dimension(); ++d) {
         in.x[d] = c.position[d].data();
         in.u[d] = c.velocity[d].data();
     }
     in.m_over_rho = per_point(c.mass_over_density, n, m_over_rho);
+    if (diffusive) {
+        in.rho = c.density.data();
+        in.fluid = per_point(c.fluid, n, is_fluid);
+    }
     run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
-                      terms.gradient_factor_single.data());
+                      terms.gradient_factor_single.data(), diffusion);
 }
 
 }  // namespace swell

@@ -29,6 +29,24 @@ struct ArtificialViscosity {
     double h = 0;            // smoothing length
 };
 
+// A density-diffusion term in the continuity equation (delta-SPH), for the
+// fluid's rows over their fluid neighbours:
+//   drho_i/dt += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (-F_ij) m_j/rho_j
+// (F = W'(r)/r < 0, so density flows from the denser point). Molteni and
+// Colagrossi (2009) take rho^H_ji = 0; Fourtakas et al. (2019), as
+// DualSPHysics's "DDT2", take the hydrostatic difference
+// rho^H_ji = rho0 g.(x_j - x_i) / c0^2 (their (1 + dp/C_B)^(1/gamma) - 1 to
+// first order: within a kernel's support dp/C_B < 1e-2), so that a fluid at
+// rest under gravity is left alone instead of being diffused towards uniform
+// density. Off in the paper's scenes (method.md section 1).
+struct DensityDiffusion {
+    enum class Type { None, MolteniColagrossi, Fourtakas };
+    Type type = Type::None;  // None: the continuity loop has no diffusion term at all
+    double delta = 0.1;
+    double h = 0, sound_speed = 0, rest_density = 0;
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+};
+
 // The arithmetic of the pair sums (scene: /fluid/precision). Single
 // precision gathers twice as many values per instruction and moves half the
 // bytes; the state and its integration stay in double either way, and so do
@@ -39,7 +57,7 @@ enum class Precision { Double, Single };
 // made once per pass and kept between steps.
 struct SinglePrecisionCopies {
     std::vector<float> position[3], velocity[3];
-    std::vector<float> pressure_over_density2, mass, density, mass_over_density;
+    std::vector<float> pressure_over_density2, mass, density, mass_over_density, fluid;
 };
 
 // Per-point factors that every pair loop reads for each neighbour j
@@ -48,6 +66,7 @@ struct SinglePrecisionCopies {
 struct PairTerms {
     std::vector<double> pressure_over_density2;
     std::vector<double> mass_over_density;
+    std::vector<double> fluid;  // 1 for a fluid point, 0 otherwise (density diffusion's pairs)
     // F(r_ij) = W'(r)/r for every pair of a fluid row, numbered as
     // NeighbourList::first_pair(): the forces pass evaluates the kernel, and
     // continuity, over the same pairs at the same positions, reads it back
@@ -75,8 +94,10 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
 //   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij
 // with u the velocities in "velocity_half". Wall points get a density rate too
 // (their pressure then holds the fluid back: dynamic boundary conditions).
-// With walls_by_continuity false, walls keep their density (rate 0).
+// With walls_by_continuity false, walls keep their density (rate 0). The
+// fluid's rates gain `diffusion` when it is on.
 void compute_density_rates(ParticleStore& particles, const NeighbourList& neighbours,
-                           const KernelTable& kernel, bool walls_by_continuity, PairTerms& terms);
+                           const KernelTable& kernel, bool walls_by_continuity, PairTerms& terms,
+                           const DensityDiffusion& diffusion = {});
 
 }  // namespace swell

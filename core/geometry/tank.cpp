@@ -5,6 +5,18 @@
 
 namespace swell {
 
+namespace {
+// The inner box as the lattice fills it: a whole number of spacings from inner_min.
+Eigen::Vector3d lattice_max(const Eigen::Vector3d& inner_min, const Eigen::Vector3d& inner_max,
+                            double spacing, int dimension) {
+    Eigen::Vector3d top = inner_min;
+    for (int d = 0; d < dimension; ++d)
+        top[d] +=
+            spacing * std::max(0.0, std::floor((inner_max[d] - inner_min[d]) / spacing + 1e-9));
+    return top;
+}
+}  // namespace
+
 std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
                                         const Eigen::Vector3d& inner_max, double spacing,
                                         int layers, bool open_top, int dimension) {
@@ -34,6 +46,61 @@ std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
                 points.push_back(p);
             }
     return points;
+}
+
+std::vector<WallRegion> tank_wall_regions(const Eigen::Vector3d& inner_min,
+                                          const Eigen::Vector3d& inner_max, double spacing,
+                                          int layers, bool open_top, int dimension,
+                                          const std::string& name) {
+    const Eigen::Vector3d lo = inner_min;
+    const Eigen::Vector3d hi = lattice_max(inner_min, inner_max, spacing, dimension);
+    const double thickness = layers * spacing;
+    const int top = dimension - 1;
+    // The walls' outer box.
+    Eigen::Vector3d outer_lo = Eigen::Vector3d::Zero(), outer_hi = Eigen::Vector3d::Zero();
+    for (int d = 0; d < dimension; ++d) {
+        outer_lo[d] = lo[d] - thickness;
+        outer_hi[d] = hi[d] + thickness;
+    }
+    if (open_top)
+        outer_hi[top] = hi[top];
+    std::vector<WallRegion> regions;
+    auto add = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        regions.push_back(WallRegion{name, a, b});
+    };
+    // Floor, and roof when closed: the whole outer box across.
+    {
+        Eigen::Vector3d a = outer_lo, b = outer_hi;
+        b[top] = lo[top];
+        add(a, b);
+        if (!open_top) {
+            a[top] = hi[top];
+            b[top] = outer_hi[top];
+            add(a, b);
+        }
+    }
+    // Sides between floor and top: along axis `side`, across the outer box
+    // for the side axes after it and the inner box for those before it
+    // (whose slabs already hold the corners).
+    for (int side = 0; side < top; ++side)
+        for (int end = 0; end < 2; ++end) {
+            Eigen::Vector3d a = outer_lo, b = outer_hi;
+            a[top] = lo[top];
+            b[top] = hi[top];
+            for (int other = 0; other < side; ++other) {
+                a[other] = lo[other];
+                b[other] = hi[other];
+            }
+            if (end == 0) {
+                a[side] = outer_lo[side];
+                b[side] = lo[side];
+            } else {
+                a[side] = hi[side];
+                b[side] = outer_hi[side];
+            }
+            add(a, b);
+        }
+    return regions;
 }
 
 }  // namespace swell

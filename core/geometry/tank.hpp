@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "swell/domain.hpp"
+
 namespace swell {
 
 // Points at inner_min + spacing (k + 1/2) for k from -layers to n + layers - 1
@@ -15,5 +17,13 @@ namespace swell {
 std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
                                         const Eigen::Vector3d& inner_max, double spacing,
                                         int layers, bool open_top, int dimension);
+
+// The solid boxes those points fill, named `name`: the floor (along the last
+// axis, under the whole tank) and one slab beyond each side, none
+// overlapping another, so that a point entering the walls enters one box.
+std::vector<WallRegion> tank_wall_regions(const Eigen::Vector3d& inner_min,
+                                          const Eigen::Vector3d& inner_max, double spacing,
+                                          int layers, bool open_top, int dimension,
+                                          const std::string& name);
 
 }  // namespace swell

@@ -31,12 +31,16 @@ namespace {
 
 class SeriesCsv {
   public:
-    SeriesCsv(const fs::path& file, const std::optional<SeriesLengths>& resume)
-        // The last four columns are running sums of the boundaries' point balance.
+    SeriesCsv(const fs::path& file, const std::optional<SeriesLengths>& resume,
+              const WallCrossings& walls)
+        // Then four running sums of the boundaries' point balance, and for
+        // each wall those of the fluid points that crossed into it (a leak)
+        // and that its guard held back (walls/wall_crossings.hpp).
         : out_(file,
                "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
                "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
-               "points_out,ghosts_removed",
+               "points_out,ghosts_removed" +
+                   crossing_columns(walls),
                resume) {}
     void write(const Simulation& s) {
         const auto& p = s.particles();
@@ -47,11 +51,20 @@ class SeriesCsv {
             << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
             << s.max_density_deviation() << ',' << s.mean_density_deviation() << ',' << l.spawned
             << ',' << l.to_fluid << ',' << l.to_ghost << ',' << l.removed;
+        const WallCrossings& walls = s.wall_crossings();
+        for (std::size_t k = 0; k < walls.names().size(); ++k)
+            row << ',' << walls.crossed()[k] << ',' << walls.held_back()[k];
         out_.write_row(row.str());
     }
     void record(SeriesLengths& lengths) const { out_.record(lengths); }
 
   private:
+    static std::string crossing_columns(const WallCrossings& walls) {
+        std::string columns;
+        for (const std::string& name : walls.names())
+            columns += ",crossed_" + name + ",held_back_" + name;
+        return columns;
+    }
     SeriesFile out_;
 };
 
@@ -212,7 +225,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         // The writers live in this block: leaving it closes every series file
         // before the summary says whether they are complete.
         VtkSeries frames(result.folder);
-        SeriesCsv series(result.folder / "series.csv", resume_lengths);
+        SeriesCsv series(result.folder / "series.csv", resume_lengths, simulation.wall_crossings());
         Probes probes(scene.resolved["probes"], result.folder / "probes.csv", simulation,
                       resume_lengths);
         BodySeries body_series(simulation, result.folder,
@@ -427,6 +440,28 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
                 fluid_at_start, l.to_fluid, l.to_ghost, fluid_now,
                 closes ? "closes" : "DOES NOT CLOSE", l.spawned, l.removed,
                 simulation.particles().count(Kind::Ghost));
+    }
+    {
+        // Fluid points that crossed into a wall: zero for a wall that holds;
+        // and those its guard held back: few for a wall whose pressure holds.
+        const WallCrossings& walls = simulation.wall_crossings();
+        Json crossed = {{"total", walls.total_crossed()}},
+             held = {{"total", walls.total_held_back()}};
+        for (std::size_t k = 0; k < walls.names().size(); ++k) {
+            crossed[walls.names()[k]] = walls.crossed()[k];
+            held[walls.names()[k]] = walls.held_back()[k];
+        }
+        summary["wall_crossings"] = crossed;
+        summary["wall_held_back"] = held;
+        if (walls.total_crossed() > 0)
+            log->warn(
+                "{} fluid points crossed into walls ({}): the walls leak (see /fluid/wall_guard)",
+                walls.total_crossed(), crossed.dump());
+        if (walls.total_held_back() > 0)
+            log->info(
+                "the walls' guard held back {} fluid points ({}); {} per 1000 point-steps",
+                walls.total_held_back(), held.dump(),
+                1000.0 * static_cast<double>(walls.total_held_back()) / std::max(1.0, point_steps));
     }
     Json phase_seconds = Json::object();
     for (const auto& [phase, seconds] : simulation.clock().seconds())

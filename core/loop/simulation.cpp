@@ -98,7 +98,28 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
                                "sound_speed() = " + format_number(model.sound_speed) +
                                    " m/s; expected a finite number > 0");
         model.viscosity = {f["artificial_viscosity"].get<double>(), model.sound_speed, model.h};
-        model.walls_by_continuity = f["wall_density"] == "continuity";
+        const std::string diffusion = f["density_diffusion"].get<std::string>();
+        model.diffusion.type = diffusion == "molteni_colagrossi"
+                                   ? DensityDiffusion::Type::MolteniColagrossi
+                               : diffusion == "fourtakas" ? DensityDiffusion::Type::Fourtakas
+                                                          : DensityDiffusion::Type::None;
+        model.diffusion.delta = f["density_diffusion_delta"].get<double>();
+        model.diffusion.h = model.h;
+        model.diffusion.sound_speed = model.sound_speed;
+        model.diffusion.rest_density = model.rest_density;
+        model.diffusion.gravity = gravity_;
+        const std::string walls = f["wall_density"].get<std::string>();
+        model.wall_density = walls == "continuity" ? WallDensity::Continuity
+                             : walls == "rest"     ? WallDensity::Rest
+                                                   : WallDensity::Extrapolated;
+        if (model.wall_density == WallDensity::Extrapolated) {
+            const CallSite inverting =
+                CallSite::setup("inverting the equation of state", &scene.source);
+            model.wall_pressure = call_plugin(model.eos_origin, inverting, [&] {
+                return ExtrapolatedWallPressure(*model.eos, model.rest_density, min_density_ratio_,
+                                                max_density_ratio_);
+            });
+        }
         model.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
         fluid_ = std::move(model);
 
@@ -112,10 +133,14 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         for (std::size_t b = 0; b < f["blocks"].size(); ++b)
             add_box_points(scene.source, f["blocks"][b], Kind::Fluid,
                            "/fluid/blocks/" + std::to_string(b));
-        for (std::size_t w = 0; w < s["walls"].size(); ++w)
+        for (std::size_t w = 0; w < s["walls"].size(); ++w) {
             add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
+            domain_.walls.push_back(WallRegion{"walls_" + std::to_string(w),
+                                               to_vector(s["walls"][w]["min"]),
+                                               to_vector(s["walls"][w]["max"])});
+        }
         for (std::size_t t = 0; t < s["tanks"].size(); ++t)
-            add_tank_points(s["tanks"][t]);
+            add_tank_points(s["tanks"][t], "tank_" + std::to_string(t));
         for (std::size_t b = 0; b < s["bodies"].size(); ++b)
             add_body(scene, b, context);
     }
@@ -131,6 +156,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         domain_open_ = domain_open_ || call_plugin(boundary_origins_.back(), setup,
                                                    [&] { return condition.opens_domain(); });
     }
+    // Every wall is placed now.
+    crossings_ = WallCrossings(domain_, fluid_ && s["fluid"]["wall_guard"].get<bool>());
     // The phases this scene runs, in the order of Simulation::step(); the others return at once.
     const bool bc = !boundaries_.empty();
     if (bc)
@@ -225,6 +252,8 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
         (rotation ? body.hold_free_rotation : body.hold_free_translation)[dof.back() - 'x'] = true;
     }
     body.volume_correction = spec["volume_correction"].get<bool>();
+    body.contact_period_steps = spec["contact_period_steps"].get<double>();
+    body.contact_damping_ratio = spec["contact_damping_ratio"].get<double>();
     body.force_reading =
         spec["force_reading"] == "literal" ? ForceReading::Literal : ForceReading::Pressure;
 
@@ -277,14 +306,18 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
     move_rigid_points(particles_, bodies_, 0.0);
 }
 
-void Simulation::add_tank_points(const Json& tank) {
+void Simulation::add_tank_points(const Json& tank, const std::string& name) {
     int layers = static_cast<int>(tank["layers"].get<long long>());
     if (layers == 0)  // enough to cover the support from the innermost fluid layer
         layers = static_cast<int>(std::ceil(fluid_->table.radius() / fluid_->spacing - 1e-9));
+    const Eigen::Vector3d lo = to_vector(tank["min"]), hi = to_vector(tank["max"]);
+    const bool open_top = tank["open_top"].get<bool>();
     add_points_with_velocity(
-        tank_walls(to_vector(tank["min"]), to_vector(tank["max"]), fluid_->spacing, layers,
-                   tank["open_top"].get<bool>(), particles_.dimension()),
-        Kind::Wall, to_vector(tank["velocity"]));
+        tank_walls(lo, hi, fluid_->spacing, layers, open_top, particles_.dimension()), Kind::Wall,
+        to_vector(tank["velocity"]));
+    for (WallRegion& r :
+         tank_wall_regions(lo, hi, fluid_->spacing, layers, open_top, particles_.dimension(), name))
+        domain_.walls.push_back(std::move(r));
 }
 
 // Starts fluid and wall points at p = rho0 g.(x - surface) where that is
@@ -298,7 +331,7 @@ void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface,
     double* rho = particles_.scalar(field::density);
     const Kind* kind = particles_.kind();
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (kind[i] != Kind::Fluid && (kind[i] != Kind::Wall || !fluid_->walls_by_continuity))
+        if (kind[i] != Kind::Fluid && (kind[i] != Kind::Wall || !fluid_->walls_by_continuity()))
             continue;
         const double target =
             rho0 * gravity_.dot(particles_.vector_at(field::position, i) - surface);

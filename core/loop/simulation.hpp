@@ -23,8 +23,17 @@
 #include "swell/equation_of_state.hpp"
 #include "swell/kernel.hpp"
 #include "swell/particle_store.hpp"
+#include "walls/extrapolated_wall_pressure.hpp"
+#include "walls/wall_crossings.hpp"
 
 namespace swell {
+
+// How wall points get their density and pressure (/fluid/wall_density).
+enum class WallDensity {
+    Continuity,    // by the continuity equation, as the fluid (dynamic boundary points)
+    Rest,          // always rho0, p = 0: the paper's literal walls
+    Extrapolated,  // from the fluid around them (walls/extrapolated_wall_pressure.hpp)
+};
 
 // The fluid's models and constants; absent when the scene has no /fluid.
 struct FluidModel {
@@ -33,9 +42,14 @@ struct FluidModel {
     PluginOrigin kernel_origin, eos_origin;  // who they are, for messages about their faults
     KernelTable table;
     double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
-    double sound_speed = 0;           // the eos's, asked once at set-up
-    ArtificialViscosity viscosity;    // alpha = 0 unless the scene asks for it
-    bool walls_by_continuity = true;  // /fluid/wall_density: "continuity", else "rest" (rho0)
+    double sound_speed = 0;                                // the eos's, asked once at set-up
+    ArtificialViscosity viscosity;                         // alpha = 0 unless the scene asks for it
+    DensityDiffusion diffusion;                            // none unless the scene asks for it
+    WallDensity wall_density = WallDensity::Extrapolated;  // /fluid/wall_density
+    ExtrapolatedWallPressure wall_pressure;                // set up for WallDensity::Extrapolated
+    bool walls_by_continuity() const { return wall_density == WallDensity::Continuity; }
+    // Whether the walls have rows in the neighbour list (some phase sums over their neighbours).
+    bool walls_have_rows() const { return wall_density != WallDensity::Rest; }
     Precision precision = Precision::Double;  // /fluid/precision: of the pair sums
 };
 
@@ -88,6 +102,8 @@ class Simulation {
     const std::vector<RigidBody>& bodies() const { return bodies_; }
     // What the boundary conditions did to the points since t = 0 (checked every call).
     const PointLedger& point_ledger() const { return ledger_; }
+    // The fluid points that crossed into each wall since t = 0 (leaks).
+    const WallCrossings& wall_crossings() const { return crossings_; }
     // The names of the phases this scene runs, in loop order.
     const std::vector<std::string>& phases() const { return phases_; }
 
@@ -112,7 +128,7 @@ class Simulation {
     std::string where() const;
     void add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
                                   const Eigen::Vector3d& velocity);
-    void add_tank_points(const Json& tank);
+    void add_tank_points(const Json& tank, const std::string& name);
     void add_body(LoadedScene& scene, std::size_t index, const PluginContext& context);
     void set_hydrostatic_density(const Eigen::Vector3d& surface, const SceneSource& source);
     // Pressure from density through the eos, which must return a finite
@@ -141,6 +157,7 @@ class Simulation {
     void apply_boundaries_after_integration();
     void call_boundaries(const char* phase, void (BoundaryCondition::*call)(StepContext&));
     void check_health();
+    void check_bodies_inside() const;
 
     ParticleStore particles_;
     Domain domain_;
@@ -149,6 +166,7 @@ class Simulation {
     std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;
     std::vector<PluginOrigin> boundary_origins_;  // who each is, for messages and checkpoints
     PointLedger ledger_;                          // the boundaries' running point balance
+    WallCrossings crossings_;
     std::vector<RigidBody> bodies_;
     std::vector<std::string> phases_;
     CellList cells_;

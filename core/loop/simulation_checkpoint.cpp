@@ -72,6 +72,8 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
                          {"to_fluid", ledger_.to_fluid},
                          {"to_ghost", ledger_.to_ghost},
                          {"removed", ledger_.removed}};
+    h["wall_crossings"] = crossings_.crossed();
+    h["wall_held_back"] = crossings_.held_back();
     // A plugin's state is its own: whatever it throws is its fault, named as such.
     const CallSite saving = site("saving a checkpoint");
     auto state_of = [&](const PluginObject& object, const PluginOrigin& who) {
@@ -204,6 +206,14 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
         step_ = h.at("step").get<std::int64_t>();
         const Json& l = h.at("point_ledger");
         ledger_ = PointLedger{l.at("spawned"), l.at("to_fluid"), l.at("to_ghost"), l.at("removed")};
+        // Leaks are counted per run, as the tracking error is: from 0 after --from.
+        const auto crossed = h.at("wall_crossings").get<std::vector<std::int64_t>>();
+        const auto held_back = h.at("wall_held_back").get<std::vector<std::int64_t>>();
+        if (crossed.size() != crossings_.names().size() || held_back.size() != crossed.size())
+            throw refuse("it counts crossings of " + std::to_string(crossed.size()) +
+                         " walls, the scene has " + std::to_string(crossings_.names().size()));
+        if (as == Restored::continued)
+            crossings_.restore(crossed, held_back);
         if (fluid_) {
             restore(*fluid_->kernel, fluid_->kernel_origin, h["fluid"].at("kernel"));
             restore(*fluid_->eos, fluid_->eos_origin, h["fluid"].at("eos"));

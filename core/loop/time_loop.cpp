@@ -14,6 +14,7 @@
 #include "loop/simulation.hpp"
 #include "plugin/finite_outputs.hpp"
 #include "rigid/rigid_coupling.hpp"
+#include "walls/wall_contact.hpp"
 
 namespace swell {
 
@@ -132,7 +133,7 @@ void Simulation::find_neighbours() {
     // Rows only for the points whose sums some phase reads.
     std::array<bool, kind_count> rows{};
     rows[static_cast<int>(Kind::Fluid)] = true;
-    rows[static_cast<int>(Kind::Wall)] = fluid_->walls_by_continuity;
+    rows[static_cast<int>(Kind::Wall)] = fluid_->walls_have_rows();
     rows[static_cast<int>(Kind::Rigid)] = !bodies_.empty();
     neighbours_.build(cells_, particles_, rows);
     interactions_ += neighbours_.pair_count();
@@ -143,6 +144,8 @@ void Simulation::compute_forces() {
         return;
     PhaseTimer timer(clock_, "fluid forces");
     update_pressure_checked(site("fluid forces"));
+    if (fluid_->wall_density == WallDensity::Extrapolated)
+        fluid_->wall_pressure.apply(particles_, neighbours_, fluid_->table, gravity_);
     compute_accelerations(particles_, neighbours_, fluid_->table, gravity_, fluid_->viscosity,
                           pair_terms_, fluid_->precision);
 }
@@ -153,8 +156,11 @@ void Simulation::compute_body_loads() {
     PhaseTimer timer(clock_, "body loads");
     compute_fluid_loads(particles_, neighbours_, fluid_->table, pair_terms_.pressure_over_density2,
                         bodies_, gravity_);
+    compute_wall_contact(particles_, domain_, bodies_, fluid_->spacing, dt_);
     for (auto& b : bodies_) {
         b.total_loads = b.fluid_loads;
+        b.total_loads.force += b.contact_loads.force;
+        b.total_loads.torque += b.contact_loads.torque;
         // The weight acts once, at the centre of mass (the literal reading has it in f_i instead).
         if (b.force_reading == ForceReading::Pressure)
             b.total_loads.force += b.state.mass * gravity_;
@@ -206,11 +212,9 @@ void Simulation::integrate_bodies() {
         return;
     PhaseTimer timer(clock_, "rigid integration");
     std::vector<Eigen::Matrix3d> orientation(bodies_.size());
-    std::vector<Eigen::Vector3d> position(bodies_.size());
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
         RigidBody& b = bodies_[k];
         orientation[k] = b.state.orientation;
-        position[k] = b.state.position;
         if (!b.moves_at(time_))
             continue;  // held: points stay put with zero velocity
         const bool partly_held = !b.free_at(time_);
@@ -247,7 +251,7 @@ void Simulation::integrate_bodies() {
         if (!b.report.converged)
             ++b.unconverged_steps;
     }
-    set_half_step_velocities(particles_, bodies_, orientation, position, time_);
+    set_half_step_velocities(particles_, bodies_, orientation, time_);
 }
 
 // A partly held body keeps its held translations where they were and its held
@@ -286,7 +290,7 @@ void Simulation::compute_density_rates() {
         return;
     PhaseTimer timer(clock_, "continuity");
     swell::compute_density_rates(particles_, neighbours_, fluid_->table,
-                                 fluid_->walls_by_continuity, pair_terms_);
+                                 fluid_->walls_by_continuity(), pair_terms_, fluid_->diffusion);
 }
 
 void Simulation::drift() {
@@ -294,6 +298,7 @@ void Simulation::drift() {
         return;
     PhaseTimer timer(clock_, "integration");
     swell::drift(particles_, dt_);
+    crossings_.count(particles_, domain_, dt_);  // before the periodic axes wrap
     if (!bodies_.empty())
         move_rigid_points(particles_, bodies_, time_);
 }
@@ -306,6 +311,7 @@ void Simulation::apply_boundaries_after_integration() {
 }
 
 void Simulation::check_health() {
+    check_bodies_inside();
     if (!fluid_)
         return;
     PhaseTimer timer(clock_, "health checks");
@@ -397,6 +403,28 @@ void Simulation::check_health() {
             break;
     }
     fail(i, what);
+}
+
+// A body whose centre of mass has left the domain across a face that does
+// not wrap has left the scene: nothing there holds or moves it (it fell
+// through a floor, or was flung out), and what it reports is meaningless.
+void Simulation::check_bodies_inside() const {
+    for (const RigidBody& b : bodies_) {
+        const Eigen::Vector3d& x = b.state.position;
+        for (int d = 0; d < domain_.dimension; ++d) {
+            if (domain_.periodic[d] || (x[d] >= domain_.min[d] && x[d] <= domain_.max[d]))
+                continue;
+            const bool below = !(x[d] >= domain_.min[d]);
+            const char axis = static_cast<char>('x' + d);
+            throw RunError(where() + "body '" + b.name +
+                           "' left the domain: its centre of mass is at " + format_vector(x) +
+                           " m, " + (below ? "below " : "above ") + axis + " = " +
+                           format_number(below ? domain_.min[d] : domain_.max[d]) + " (velocity " +
+                           format_vector(b.state.velocity) +
+                           " m/s); likely cause: nothing held it (a controller or "
+                           "its forces drove it out, or no wall stands there)");
+        }
+    }
 }
 
 }  // namespace swell

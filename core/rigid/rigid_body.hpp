@@ -33,9 +33,13 @@ struct RigidBody {
     bool volume_correction = true;                      // c_V = h^n / V_i, else 1
     ForceReading force_reading = ForceReading::Pressure;
     bool started = false;  // false until its first free step
+    // The walls' spring-damper on the body: its period in time steps and damping ratio.
+    double contact_period_steps = 20, contact_damping_ratio = 1;
 
     // What acted on it during the last step (for its time series).
     RigidLoads fluid_loads;                // from the fluid's pressure (and b_i, literal reading)
+    RigidLoads contact_loads;              // from the walls it touches (walls/wall_contact.hpp)
+    long long contact_points = 0;          // its points touching a wall in the last step
     RigidLoads total_loads;                // everything the integrator was given
     std::vector<PointForce> point_forces;  // from the controller
     RigidStepReport report;

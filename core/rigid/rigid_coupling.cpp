@@ -7,6 +7,19 @@
 
 namespace swell {
 
+namespace {
+// r_i - X of rigid point i for a body at `orientation`: from its body-frame
+// offset, not from its position, which a periodic axis may have wrapped (the
+// body's centre is never wrapped; its points are).
+Eigen::Vector3d lever_arm(const Eigen::Matrix3d& orientation, const ConstVectorColumns& offset,
+                          std::ptrdiff_t i) {
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (int d = 0; d < 3 && offset.c[d]; ++d)  // 2D: no third column
+        b[d] = offset.c[d][i];
+    return orientation * b;
+}
+}  // namespace
+
 void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbours,
                          const KernelTable& kernel, const std::vector<double>& p_over_rho2,
                          std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity) {
@@ -56,25 +69,23 @@ void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbou
 
     for (auto& b : bodies)
         b.fluid_loads = RigidLoads{};
+    const ConstVectorColumns offset = std::as_const(particles).vector(field::body_offset);
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (kind[i] != Kind::Rigid)
             continue;
         RigidBody& b = bodies[static_cast<std::size_t>(body[i])];
-        Eigen::Vector3d f = Eigen::Vector3d::Zero(), r = Eigen::Vector3d::Zero();
-        for (int d = 0; d < dim; ++d) {
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d)
             f[d] = force.c[d][i];
-            r[d] = x.c[d][i] - b.state.position[d];
-        }
         b.fluid_loads.force += f;
-        b.fluid_loads.torque += r.cross(f);
+        b.fluid_loads.torque += lever_arm(b.state.orientation, offset, i).cross(f);
     }
 }
 
 void set_half_step_velocities(ParticleStore& particles, const std::vector<RigidBody>& bodies,
-                              const std::vector<Eigen::Matrix3d>& orientation_before,
-                              const std::vector<Eigen::Vector3d>& position_before, double time) {
+                              const std::vector<Eigen::Matrix3d>& orientation_before, double time) {
     const int dim = particles.dimension();
-    const ConstVectorColumns x = std::as_const(particles).vector(field::position);
+    const ConstVectorColumns offset = std::as_const(particles).vector(field::body_offset);
     const VectorColumns u = particles.vector(field::velocity_half);
     const double* body = particles.scalar(field::body);
     const Kind* kind = particles.kind();
@@ -89,10 +100,8 @@ void set_half_step_velocities(ParticleStore& particles, const std::vector<RigidB
             continue;
         }
         const Eigen::Vector3d omega = orientation_before[k] * b.state.angular_velocity_body_half;
-        Eigen::Vector3d r = Eigen::Vector3d::Zero();
-        for (int d = 0; d < dim; ++d)
-            r[d] = x.c[d][i] - position_before[k][d];
-        const Eigen::Vector3d v = b.state.velocity_half + omega.cross(r);
+        const Eigen::Vector3d v =
+            b.state.velocity_half + omega.cross(lever_arm(orientation_before[k], offset, i));
         for (int d = 0; d < dim; ++d)
             u.c[d][i] = v[d];
     }

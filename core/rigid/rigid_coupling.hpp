@@ -6,7 +6,8 @@
 //   f_i = -m_i c_V sum_j m_j (p_j / rho_j^2) grad_i W_ij,   c_V = h^n / V_i,
 //   V_i = m_i / sum_j m_j W_ij,
 // over its fluid and ghost neighbours j, and the forces add up to a force and
-// a torque about the body's centre of mass.
+// a torque about the body's centre of mass (lever arms R b_i from the points'
+// body-frame offsets b_i: a periodic axis wraps the points, not the centre).
 #pragma once
 
 #include <vector>
@@ -36,11 +37,11 @@ void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbou
                          std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity);
 
 // Rigid points' velocities at t + tau/2 for the continuity equation:
-// U(t + tau/2) + R(t) w^(t + tau/2) x (r_i(t) - X(t)).
-// Points of a body held at `time` get zero.
+// U(t + tau/2) + R(t) w^(t + tau/2) x (r_i(t) - X(t)), with r_i(t) - X(t) =
+// R(t) b_i from the point's body-frame offset (so a body across a periodic
+// seam moves as one). Points of a body held at `time` get zero.
 void set_half_step_velocities(ParticleStore& particles, const std::vector<RigidBody>& bodies,
-                              const std::vector<Eigen::Matrix3d>& orientation_before,
-                              const std::vector<Eigen::Vector3d>& position_before, double time);
+                              const std::vector<Eigen::Matrix3d>& orientation_before, double time);
 
 // Rigid points to t + tau: r_i = X + R b_i, u_i = U + omega x (r_i - X).
 // Points of a body held at `time` stay where they are, at rest.

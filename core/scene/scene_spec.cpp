@@ -85,19 +85,38 @@ std::vector<ParameterSpec> make_scene_members() {
                     .at_least(0)
                     .describe("alpha of Monaghan's artificial viscosity; 0 (off) in the paper's "
                               "scenes, about 0.01-0.1 to damp noise in validation tanks"),
+                boolean("wall_guard")
+                    .default_value(true)
+                    .describe("stop a fluid point whose step would take it into a wall where "
+                              "its path meets the wall's face, its velocity into the wall "
+                              "cancelled (counted in series.csv as held_back_WALL); false lets "
+                              "it through (counted as crossed_WALL, a leak)"),
+                choice("density_diffusion", {"none", "molteni_colagrossi", "fourtakas"})
+                    .default_value("none")
+                    .describe("a density-diffusion term in the continuity equation (delta-SPH) "
+                              "over fluid pairs: 'molteni_colagrossi' (2009) or 'fourtakas' "
+                              "(Fourtakas et al. 2019, DualSPHysics's DDT2: the hydrostatic "
+                              "density difference is left alone); 'none' (the paper) has no "
+                              "term in the loop at all"),
+                number("density_diffusion_delta")
+                    .default_value(0.1)
+                    .greater_than(0)
+                    .describe("delta of the density-diffusion term (0.1 in both papers); "
+                              "read only when density_diffusion is on"),
                 choice("precision", {"double", "single"})
                     .default_value("double")
                     .describe("arithmetic of the pair sums (forces and continuity): 'single' "
                               "gathers twice the values per instruction (faster; the sums "
                               "carry about 1e-7 relative error per term); positions, velocities, "
                               "densities and their integration stay in double"),
-                choice("wall_density", {"continuity", "rest"})
-                    .default_value("continuity")
-                    .describe("how wall points get their density: 'continuity' (dynamic "
-                              "boundary points, pressure from the equation of state) or 'rest' "
-                              "(always rho0, so p = 0, as the paper's rigid points; needed for "
-                              "walls whose prescribed velocity slides under a flow that speeds up "
-                              "or slows down)"),
+                choice("wall_density", {"extrapolated", "continuity", "rest"})
+                    .default_value("extrapolated")
+                    .describe("how wall points get their pressure and density: 'extrapolated' "
+                              "(from the fluid around them plus the hydrostatic step to the "
+                              "wall, Adami, Hu and Adams 2012: walls that hold), 'continuity' "
+                              "(dynamic boundary points, density by the continuity equation) or "
+                              "'rest' (always rho0, so p = 0, the paper's literal walls, which "
+                              "leak)"),
                 vector("hydrostatic_surface")
                     .optional()
                     .unit_of("m")
@@ -163,6 +182,19 @@ std::vector<ParameterSpec> make_scene_members() {
                     .describe(
                         "scale each point's force by c_V = h^n / V_i (the paper); false: c_V = 1, "
                         "which keeps action and reaction equal"),
+                number("contact_period_steps")
+                    .default_value(20.0)
+                    .greater_than(2.0)
+                    .describe("walls push a body that reaches them with a spring-damper "
+                              "of whole-body stiffness M (2 pi / (N tau))^2 shared among its "
+                              "points in contact: N, the contact's period in time steps (the "
+                              "leapfrog needs N > pi); a body stops within N tau / (2 pi) per "
+                              "m/s of impact speed (1.6 mm at N = 20 and the paper's tau)"),
+                number("contact_damping_ratio")
+                    .default_value(1.0)
+                    .at_least(0.0)
+                    .describe("damping of that spring-damper relative to critical (1: no "
+                              "rebound)"),
                 choice("force_reading", {"pressure", "literal"})
                     .default_value("pressure")
                     .describe("'pressure': f_i from the pressure only and the weight at the "

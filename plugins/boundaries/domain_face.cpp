@@ -68,6 +68,17 @@ std::size_t FacePatch::points_per_row() const {
     return static_cast<std::size_t>(count_[0] * count_[1] * count_[2]);
 }
 
+WallRegion FacePatch::solid(const Domain& domain, double thickness, const std::string& name) const {
+    WallRegion r{name, min_, max_};
+    const int a = face_.axis;
+    const double f = face_.coordinate(domain), behind = f - face_.inward * thickness;
+    r.min[a] = std::min(f, behind);
+    r.max[a] = std::max(f, behind);
+    for (int d = dimension_; d < 3; ++d)
+        r.min[d] = r.max[d] = 0;
+    return r;
+}
+
 std::vector<Eigen::Vector3d> FacePatch::row(const Domain& domain, double depth) const {
     std::vector<Eigen::Vector3d> points;
     points.reserve(points_per_row());

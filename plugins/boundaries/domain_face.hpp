@@ -43,6 +43,8 @@ class FacePatch {
     // The cell centres of one row at `depth` outside the face.
     std::vector<Eigen::Vector3d> row(const Domain& domain, double depth) const;
     std::size_t points_per_row() const;
+    // The solid box of `thickness` behind the rectangle (the rows fill it).
+    WallRegion solid(const Domain& domain, double thickness, const std::string& name) const;
 
   private:
     DomainFace face_;

@@ -1,5 +1,6 @@
 #include "wall_patch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -26,7 +27,9 @@ WallPatch::WallPatch(const Parameters& p, const PluginContext& context)
       density_(context.rest_density),
       mass_(context.rest_density * std::pow(context.spacing, context.dimension)),
       spacing_(context.spacing),
-      layers_(static_cast<int>(p.integer("layers"))) {
+      layers_(static_cast<int>(p.integer("layers"))),
+      name_(context.pointer.substr(1)) {
+    std::replace(name_.begin(), name_.end(), '/', '_');  // "/boundaries/2" -> "boundaries_2"
     if (layers_ == 0)
         layers_ = static_cast<int>(std::ceil(2.0 * context.smoothing_length / spacing_ - 1e-9));
     patch_.emplace(face_, p.vector3("min"), p.vector3("max"), spacing_, context.dimension);
@@ -34,6 +37,7 @@ WallPatch::WallPatch(const Parameters& p, const PluginContext& context)
 
 void WallPatch::setup(ParticleStore& particles, Domain& domain) {
     patch_->check_on(domain);
+    domain.walls.push_back(patch_->solid(domain, layers_ * spacing_, name_));
     for (int k = 0; k < layers_; ++k)
         add_points(particles, patch_->row(domain, (k + 0.5) * spacing_), Kind::Wall, velocity_,
                    density_, mass_);

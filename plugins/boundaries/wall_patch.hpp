@@ -28,6 +28,7 @@ class WallPatch final : public BoundaryCondition {
     Eigen::Vector3d velocity_;
     double density_, mass_, spacing_;
     int layers_;
+    std::string name_;  // of its wall in outputs: "boundaries_N"
 };
 
 }  // namespace swell::plugins

@@ -56,7 +56,7 @@ swell_cli_test(blow_up_stops_with_cause 1 "run stopped at step [0-9]+, t = .* s:
 set(broken "${SWELL_BROKEN_PLUGIN_ROOT}")
 swell_cli_test(plugin.missing_entry_point 2 "missing_entry_point.so is not a swell plugin: it has no 'swell_plugin_entry' symbol"
                ENV "${broken}/missing_entry_point" -- validate ${valid} "--set=/fluid/eos={\"type\":\"no_entry\"}")
-swell_cli_test(plugin.wrong_abi_version 2 "was built for plugin ABI 999, this core has ABI 2"
+swell_cli_test(plugin.wrong_abi_version 2 "was built for plugin ABI 999, this core has ABI 3"
                ENV "${broken}/wrong_abi_version" -- validate ${valid} "--set=/fluid/eos={\"type\":\"old_abi\"}")
 swell_cli_test(plugin.wrong_fingerprint 2 "was built with 'sdk=0.1;stdlib=libstdc\\+\\+-cxx11abi1;scalar=float' but this core has 'sdk=.*scalar=double"
                ENV "${broken}/wrong_fingerprint" -- validate ${valid} "--set=/fluid/eos={\"type\":\"other_build\"}")

@@ -1,0 +1,56 @@
+// Wall points that push back as hard as the fluid presses: the generalised
+// wall boundary condition of Adami, Hu and Adams (2012, J. Comput. Phys. 231,
+// "A generalized wall boundary condition for smoothed particle
+// hydrodynamics"), eq. (27), without its viscous part (the fluid here is
+// inviscid). Each wall point w takes the pressure the fluid around it would
+// have there:
+//   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf
+// over its fluid neighbours f, i.e. the Shepard mean of their pressure plus
+// the hydrostatic step from them to the wall, and the density the equation of
+// state gives that pressure. The walls never move (their prescribed velocity
+// only enters the sums), so a_w = 0.
+//
+// Why: a wall at rest density has p = 0 and holds the fluid back only by the
+// fluid's own pressure, half the pressure gradient a fluid neighbour would
+// give: the surfing channel's floor let 3.6 points a step through (method.md
+// section 6). Dynamic walls (density by continuity) feel only compression
+// they took part in and drift under a sliding flow (issue 5). This is what
+// SPHinXsys and PySPH use for walls.
+//
+// The pressure is kept at or above zero: a wall under tension would pull the
+// fluid at a free surface into itself (docs/decisions.md).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fluid/kernel_table.hpp"
+#include "neighbors/neighbour_list.hpp"
+#include "swell/equation_of_state.hpp"
+#include "swell/particle_store.hpp"
+
+namespace swell {
+
+class ExtrapolatedWallPressure {
+  public:
+    ExtrapolatedWallPressure() = default;
+    // Tabulates the equation of state on [lowest, highest] x rest_density to
+    // invert it (any monotone plugin): a wall's density for its pressure.
+    ExtrapolatedWallPressure(const EquationOfState& eos, double rest_density, double lowest,
+                             double highest);
+
+    // Sets "pressure" and "density" of every wall point from its fluid
+    // neighbours; needs the walls' rows in the neighbour list.
+    void apply(ParticleStore& particles, const NeighbourList& neighbours, const KernelTable& kernel,
+               const Eigen::Vector3d& gravity) const;
+
+    // The density whose pressure is p (clamped to the table's range).
+    double density_for(double p) const;
+
+  private:
+    double rho_lowest_ = 0, drho_ = 0;
+    std::vector<double> pressure_;  // p(rho_lowest_ + k drho_), increasing
+};
+
+}  // namespace swell

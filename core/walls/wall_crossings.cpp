@@ -1,0 +1,123 @@
+#include "walls/wall_crossings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "fluid/fluid_fields.hpp"
+
+namespace swell {
+
+// Liang and Barsky's clipping: the parameters t in [0, 1] of the path inside
+// the box along each axis, intersected; the entry is where the last of them begins.
+std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                   const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   int dimension) {
+    bool starts_inside = true;
+    for (int d = 0; d < dimension; ++d)
+        starts_inside = starts_inside && p0[d] > lo[d] && p0[d] < hi[d];
+    if (starts_inside)
+        return std::nullopt;
+    BoxEntry entry;
+    double latest_in = -INFINITY, t_out = 1;
+    for (int d = 0; d < dimension; ++d) {
+        const double step = p1[d] - p0[d];
+        if (step == 0) {
+            if (!(p0[d] > lo[d] && p0[d] < hi[d]))
+                return std::nullopt;  // beside the box along d all the way
+            continue;
+        }
+        const double in = ((step > 0 ? lo[d] : hi[d]) - p0[d]) / step;   // through this face
+        const double out = ((step > 0 ? hi[d] : lo[d]) - p0[d]) / step;  // out of the other
+        if (in > latest_in) {
+            latest_in = in;
+            entry.axis = d;
+            entry.face = step > 0 ? lo[d] : hi[d];
+        }
+        t_out = std::min(t_out, out);
+    }
+    // Not starting inside, some axis was crossed: latest_in is finite.
+    entry.t = std::max(latest_in, 0.0);
+    if (entry.t >= t_out || latest_in > 1)
+        return std::nullopt;
+    return entry;
+}
+
+WallCrossings::WallCrossings(const Domain& domain, bool guard) : guard_(guard) {
+    for (const WallRegion& r : domain.walls) {
+        auto at = std::find(names_.begin(), names_.end(), r.name);
+        if (at == names_.end()) {
+            names_.push_back(r.name);
+            at = names_.end() - 1;
+        }
+        name_of_region_.push_back(static_cast<std::size_t>(at - names_.begin()));
+    }
+    crossed_.assign(names_.size(), 0);
+    held_back_.assign(names_.size(), 0);
+}
+
+void WallCrossings::count(ParticleStore& particles, const Domain& domain, double dt) {
+    if (domain.walls.empty())
+        return;
+    const int dim = particles.dimension();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
+    const VectorColumns x = particles.vector(field::position);
+    const VectorColumns u = particles.vector(field::velocity);
+    const VectorColumns u_half = particles.vector(field::velocity_half);
+    const Kind* kind = particles.kind();
+    const bool guard = guard_;
+    for (std::size_t r = 0; r < domain.walls.size(); ++r) {
+        const WallRegion& wall = domain.walls[r];
+        std::int64_t entered = 0;
+#pragma omp parallel for schedule(static) reduction(+ : entered)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (kind[i] != Kind::Fluid)
+                continue;
+            Eigen::Vector3d p1 = Eigen::Vector3d::Zero(), p0 = Eigen::Vector3d::Zero();
+            for (int d = 0; d < dim; ++d) {
+                p1[d] = x.c[d][i];
+                if (domain.periodic[d]) {  // the wall is placed in wrapped coordinates
+                    const double length = domain.length(d);
+                    p1[d] -= length * std::floor((p1[d] - domain.min[d]) / length);
+                }
+                p0[d] = p1[d] - u_half.c[d][i] * dt;
+            }
+            const std::optional<BoxEntry> e = path_entry(p0, p1, wall.min, wall.max, dim);
+            if (!e)
+                continue;
+            ++entered;
+            if (!guard)
+                continue;
+            // Back to where the path met the face, on it exactly (the open box
+            // leaves it outside); no velocity into the wall.
+            const int a = e->axis;
+            for (int d = 0; d < dim; ++d)
+                x.c[d][i] += (d == a ? e->face : p0[d] + e->t * (p1[d] - p0[d])) - p1[d];
+            const double into = p1[a] - p0[a];
+            if (into * u_half.c[a][i] > 0)
+                u_half.c[a][i] = 0;
+            if (into * u.c[a][i] > 0)
+                u.c[a][i] = 0;
+        }
+        (guard ? held_back_ : crossed_)[name_of_region_[r]] += entered;
+    }
+}
+
+std::int64_t WallCrossings::total_crossed() const {
+    return std::accumulate(crossed_.begin(), crossed_.end(), std::int64_t{0});
+}
+
+std::int64_t WallCrossings::total_held_back() const {
+    return std::accumulate(held_back_.begin(), held_back_.end(), std::int64_t{0});
+}
+
+void WallCrossings::restore(const std::vector<std::int64_t>& crossed,
+                            const std::vector<std::int64_t>& held_back) {
+    if (crossed.size() != names_.size() || held_back.size() != names_.size())
+        throw std::logic_error("WallCrossings::restore: the counts of other walls");
+    crossed_ = crossed;
+    held_back_ = held_back;
+}
+
+}  // namespace swell

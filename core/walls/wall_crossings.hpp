@@ -1,0 +1,67 @@
+// Leaks: the fluid points that cross into a solid wall. A wall is made of
+// points, and SPH holds fluid back from them only by pressure, so a wall
+// leaks when the pressure it feels is too weak (method.md section 6: the
+// paper's rest-density walls let about 3.6 points a step through the surfing
+// channel's floor). Counting the crossings every step is what shows whether a
+// wall model holds.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swell/domain.hpp"
+#include "swell/particle_store.hpp"
+
+namespace swell {
+
+// Where the path p0 -> p1 enters the open box (lo, hi) from outside it: at
+// p0 + t (p1 - p0), through the face normal to `axis` at coordinate `face`.
+// A point that starts inside has already crossed and does not enter again;
+// one that goes through the box within the step does.
+struct BoxEntry {
+    double t = 0;
+    int axis = 0;
+    double face = 0;
+};
+std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                   const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                   int dimension);
+
+// The walls of a domain by name (several boxes may share one), the running
+// count of fluid points that crossed into each, and optionally a guard that
+// holds them back: a point whose step would take it into a wall is stopped
+// where its path meets the wall's face, its velocity into the wall
+// cancelled (an inelastic wall; no energy is added). The guard is the
+// backstop of a wall model that almost holds: with the extrapolated walls
+// the surfing channel's floor still let through about one point in ten
+// steps (docs/decisions.md); a point put back is counted as held back, not
+// as crossed, so the two counts together show how good the walls' pressure is.
+class WallCrossings {
+  public:
+    WallCrossings() = default;
+    WallCrossings(const Domain& domain, bool guard);
+
+    // After the drift of a step of length dt: every fluid point moved from
+    // x - u_half dt to x, where x is not yet wrapped on periodic axes.
+    void count(ParticleStore& particles, const Domain& domain, double dt);
+
+    const std::vector<std::string>& names() const { return names_; }
+    const std::vector<std::int64_t>& crossed() const { return crossed_; }
+    const std::vector<std::int64_t>& held_back() const { return held_back_; }
+    std::int64_t total_crossed() const;
+    std::int64_t total_held_back() const;
+    bool guards() const { return guard_; }
+    // A checkpoint's counts, in the order of names() (as many: checked by the caller).
+    void restore(const std::vector<std::int64_t>& crossed,
+                 const std::vector<std::int64_t>& held_back);
+
+  private:
+    std::vector<std::string> names_;
+    std::vector<std::size_t> name_of_region_;  // index into names_ for each domain.walls[r]
+    std::vector<std::int64_t> crossed_, held_back_;
+    bool guard_ = false;
+};
+
+}  // namespace swell

@@ -1,0 +1,245 @@
+// Walls that hold (issue 15): the leaks are counted, the extrapolated walls
+// have none where the paper's rest-density walls leak, bodies stop on walls
+// and stop the run when they leave the domain, and a body floats the same
+// wherever a periodic seam falls.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "fluid/fluid_fields.hpp"
+#include "geometry/tank.hpp"
+#include "loop/simulation.hpp"
+#include "support/scene_files.hpp"
+#include "walls/extrapolated_wall_pressure.hpp"
+#include "walls/wall_crossings.hpp"
+
+namespace {
+
+using swell_test::load;
+using V = Eigen::Vector3d;
+
+void run_to_end(swell::Simulation& s) {
+    while (!s.finished())
+        s.step();
+}
+
+}  // namespace
+
+namespace {
+bool enters(const V& p0, const V& p1, const V& lo, const V& hi, int dim) {
+    return swell::path_entry(p0, p1, lo, hi, dim).has_value();
+}
+}  // namespace
+
+TEST(PathEntry, FindsEntriesAndPassagesNotStaysOrMisses) {
+    const V lo(0, 0, 0), hi(1, 1, 0);
+    // Into the box through its top face.
+    EXPECT_TRUE(enters(V(0.5, 1.1, 0), V(0.5, 0.9, 0), lo, hi, 2));
+    // Through it within one step (a thin wall, a fast point).
+    EXPECT_TRUE(enters(V(0.5, 1.5, 0), V(0.5, -0.5, 0), lo, hi, 2));
+    // Already inside: counted when it entered, not again.
+    EXPECT_FALSE(enters(V(0.5, 0.9, 0), V(0.5, 0.8, 0), lo, hi, 2));
+    // Onto the face only (the open box is the wall's inside), and out again.
+    EXPECT_FALSE(enters(V(0.5, 1.1, 0), V(0.5, 1.0, 0), lo, hi, 2));
+    EXPECT_FALSE(enters(V(0.5, 0.9, 0), V(0.5, 1.1, 0), lo, hi, 2));
+    // Past a corner without touching it, and along a face outside it.
+    EXPECT_FALSE(enters(V(1.5, 0.8, 0), V(0.8, 1.5, 0), lo, hi, 2));
+    EXPECT_FALSE(enters(V(-0.5, 1.0, 0), V(1.5, 1.0, 0), lo, hi, 2));
+    // Diagonally in across a corner.
+    EXPECT_TRUE(enters(V(1.1, 1.1, 0), V(0.9, 0.9, 0), lo, hi, 2));
+    // 3D: beside the box in z, then into it.
+    EXPECT_FALSE(enters(V(0.5, 1.1, 2), V(0.5, 0.9, 2), V(0, 0, 0), V(1, 1, 1), 3));
+    EXPECT_TRUE(enters(V(0.5, 1.1, 0.5), V(0.5, 0.9, 0.5), V(0, 0, 0), V(1, 1, 1), 3));
+    // Where: a quarter of the way, through the top face; from a face itself, at once.
+    const auto e = swell::path_entry(V(0.2, 1.1, 0), V(0.6, 0.7, 0), lo, hi, 2);
+    ASSERT_TRUE(e);
+    EXPECT_NEAR(e->t, 0.25, 1e-12);
+    EXPECT_EQ(e->axis, 1);
+    EXPECT_EQ(e->face, 1.0);
+    const auto f = swell::path_entry(V(1.0, 0.5, 0), V(0.9, 0.5, 0), lo, hi, 2);
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->t, 0.0);
+    EXPECT_EQ(f->axis, 0);
+}
+
+// The boxes a tank declares hold each of its wall points exactly once and
+// none of the fluid's lattice, open or closed, in 2D and 3D.
+TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
+    for (const int dim : {2, 3})
+        for (const bool open_top : {true, false}) {
+            const V lo(0, 0, 0), hi(0.2, 0.1, dim == 3 ? 0.14 : 0.0);
+            const double dx = 0.02;
+            const auto walls = swell::tank_walls(lo, hi, dx, 2, open_top, dim);
+            const auto regions = swell::tank_wall_regions(lo, hi, dx, 2, open_top, dim, "tank_0");
+            auto inside = [&](const V& p) {
+                int n = 0;
+                for (const auto& r : regions) {
+                    bool in = true;
+                    for (int d = 0; d < dim; ++d)
+                        in = in && p[d] > r.min[d] && p[d] < r.max[d];
+                    n += in ? 1 : 0;
+                }
+                return n;
+            };
+            for (const V& p : walls)
+                ASSERT_EQ(inside(p), 1)
+                    << dim << "D, open " << open_top << ": wall point " << p.transpose();
+            const int nz = dim == 3 ? 7 : 1;
+            for (int i = 0; i < 10; ++i)
+                for (int j = 0; j < 5; ++j)
+                    for (int k = 0; k < nz; ++k) {
+                        const V p((i + 0.5) * dx, (j + 0.5) * dx, dim == 3 ? (k + 0.5) * dx : 0.0);
+                        ASSERT_EQ(inside(p), 0) << "fluid point " << p.transpose();
+                    }
+        }
+}
+
+// The inverse of the equation of state that gives the walls their density.
+TEST(ExtrapolatedWallPressure, InvertsTheEquationOfState) {
+    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json");
+    swell::Simulation s(scene);
+    const swell::ExtrapolatedWallPressure& walls = s.fluid()->wall_pressure;
+    for (const double rho : {1000.0, 1000.5, 1012.0, 1100.0, 1400.0}) {
+        double p = 0;
+        s.fluid()->eos->pressure(&rho, &p, 1);
+        EXPECT_NEAR(walls.density_for(p), rho, 1e-6 * rho) << "rho " << rho;
+    }
+}
+
+// Water at rest in a tank: the extrapolated walls carry the hydrostatic
+// pressure of their depth, rho0 g (H - y) (the floor's first layer at
+// y = -dx/2 has 0.205 m of water over it). The second layer lies at the
+// support's edge from the nearest fluid: no fluid point sees it, and it
+// keeps p = 0.
+TEST(ExtrapolatedWallPressure, FloorCarriesTheHydrostaticPressure) {
+    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json", {"/time/end=0.01"});
+    swell::Simulation s(scene);
+    run_to_end(s);
+    const auto& p = s.particles();
+    const double* pressure = p.scalar(swell::field::pressure);
+    int checked = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const V x = p.vector_at(swell::field::position, i);
+        if (p.kind()[i] != swell::Kind::Wall || x[0] < 0.1 || x[0] > 0.4 || x[1] > 0)
+            continue;
+        if (x[1] < -0.01) {
+            EXPECT_EQ(pressure[i], 0.0) << "wall point at " << x.transpose();
+            continue;
+        }
+        const double expected = 1000 * 9.81 * (0.2 - x[1]);
+        EXPECT_NEAR(pressure[i], expected, 0.01 * expected) << "wall point at " << x.transpose();
+        ++checked;
+    }
+    EXPECT_EQ(checked, 30);  // x in (0.1, 0.4) at spacing 0.01
+}
+
+// The 2D dam break's surge hits the far wall at 2.6 m/s: the paper's
+// rest-density walls let fluid into the tank's walls, the extrapolated ones do not.
+TEST(WallCrossings, RestWallsLeakExtrapolatedWallsHold) {
+    auto leaky = load("scenes/dam_break/dam_break_2d.json",
+                      {"/fluid/wall_density=\"rest\"", "/fluid/wall_guard=false"});
+    swell::Simulation rest(leaky);
+    run_to_end(rest);
+    EXPECT_GT(rest.wall_crossings().total_crossed(), 5);
+    ASSERT_EQ(rest.wall_crossings().names(), std::vector<std::string>{"tank_0"});
+
+    // The pressure alone holds: the guard is off, and would not have been needed.
+    auto holding = load("scenes/dam_break/dam_break_2d.json", {"/fluid/wall_guard=false"});
+    swell::Simulation extrapolated(holding);
+    EXPECT_EQ(extrapolated.fluid()->wall_density, swell::WallDensity::Extrapolated);
+    run_to_end(extrapolated);
+    EXPECT_EQ(extrapolated.wall_crossings().total_crossed(), 0);
+}
+
+// The guard holds back what the leaky walls let through: no fluid point
+// ends a step inside the walls, and every one it stopped is counted.
+TEST(WallCrossings, TheGuardHoldsBackWhatRestWallsLetThrough) {
+    auto scene = load("scenes/dam_break/dam_break_2d.json", {"/fluid/wall_density=\"rest\""});
+    swell::Simulation s(scene);
+    const std::vector<swell::WallRegion> walls = s.domain().walls;
+    ASSERT_FALSE(walls.empty());
+    while (!s.finished()) {
+        s.step();
+        const auto& p = s.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.kind()[i] != swell::Kind::Fluid)
+                continue;
+            const V x = p.vector_at(swell::field::position, i);
+            for (const auto& w : walls)
+                ASSERT_FALSE(x[0] > w.min[0] && x[0] < w.max[0] && x[1] > w.min[1] &&
+                             x[1] < w.max[1])
+                    << "fluid point " << p.id()[i] << " inside the walls at step " << s.steps();
+        }
+    }
+    EXPECT_EQ(s.wall_crossings().total_crossed(), 0);
+    EXPECT_GT(s.wall_crossings().total_held_back(), 5);
+}
+
+// A box dropped onto a floor with no fluid between: the walls' contact stops
+// it on the floor (its centre half its height, 0.05 m, above the face) and
+// it stays there; without it the box falls through.
+TEST(WallContact, StopsABodyOnTheFloorWithNoFluidBetween) {
+    auto scene = load("tests/scenes/box_on_floor_2d.json");
+    swell::Simulation s(scene);
+    double lowest = INFINITY;
+    while (!s.finished()) {
+        s.step();
+        lowest = std::min(lowest, s.bodies()[0].state.position[1]);
+    }
+    const swell::RigidBody& box = s.bodies()[0];
+    // Deepest: impact speed 1 m/s over omega = 2 pi / (20 tau) = 1257 /s, 0.8 mm.
+    EXPECT_GT(lowest, 0.05 - 1e-3);
+    EXPECT_NEAR(box.state.position[1], 0.05, 1e-4);  // resting: g / omega^2 = 6 um deep
+    EXPECT_LT(box.state.velocity.norm(), 1e-6);
+    EXPECT_NEAR(box.contact_loads.force[1], box.state.mass * 9.81, 1e-6);
+    EXPECT_GT(box.contact_points, 0);
+}
+
+TEST(BodiesInsideTheDomain, ABodyThatLeavesStopsTheRunWithItsNameAndPlace) {
+    auto scene = load("tests/scenes/body_thrown_out_2d.json");
+    swell::Simulation s(scene);
+    try {
+        run_to_end(s);
+        FAIL() << "the run went on after the body left";
+    } catch (const swell::RunError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("body 'stone' left the domain"), std::string::npos) << m;
+        EXPECT_NE(m.find("above y = 1"), std::string::npos) << m;
+        // 0.55 + 5 t = 1 at t = 0.09 s, step 360; it is caught at the first step past it.
+        EXPECT_EQ(s.steps(), 361);
+    }
+}
+
+// A box floating in a channel periodic in x behaves the same wherever the
+// seam falls: across it (the domain shifted by half its length) as in the
+// middle. To t = 0.5 s: the box has fallen in, pitched and heaved; later
+// the two runs part by rounding alone, as fast as a run and the same run
+// shifted by a whole period (docs/decisions.md: SPH's chaos).
+TEST(PeriodicSeam, ABodyAcrossTheSeamFloatsAsInTheMiddle) {
+    const std::string file = "tests/scenes/floating_box_periodic_2d.json";
+    auto middle_scene = load(file, {"/time/end=0.5"});
+    auto seam_scene =
+        load(file, {"/time/end=0.5", "/domain/min=[-0.5,-0.1]", "/domain/max=[0.5,0.7]",
+                    "/fluid/blocks/0/min=[-0.5,0]", "/fluid/blocks/0/max=[0.5,0.3]",
+                    "/walls/0/min=[-0.5,-0.04]", "/walls/0/max=[0.5,0]"});
+    swell::Simulation middle(middle_scene), seam(seam_scene);
+    double largest_torque = 0;
+    while (!middle.finished()) {
+        middle.step();
+        seam.step();
+        largest_torque = std::max(largest_torque, std::abs(seam.bodies()[0].fluid_loads.torque[2]));
+    }
+    const swell::RigidBodyState &a = middle.bodies()[0].state, &b = seam.bodies()[0].state;
+    EXPECT_LT((a.position - b.position).norm(), 1e-3);
+    const double angle = std::atan2(b.orientation(1, 0), b.orientation(0, 0)) -
+                         std::atan2(a.orientation(1, 0), a.orientation(0, 0));
+    EXPECT_LT(std::abs(angle), 1e-3);
+    // The box's rest draft is 0.05 m: it floats, it does not spin (the seam's
+    // wrong lever arms gave 3,025 N m).
+    EXPECT_NEAR(b.position[1], 0.3, 0.01);
+    EXPECT_LT(largest_torque, 50.0);
+}
