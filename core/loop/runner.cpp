@@ -35,7 +35,7 @@ class SeriesCsv {
               const WallCrossings& walls)
         // Then four running sums of the boundaries' point balance, and for
         // each wall those of the fluid points that crossed into it (a leak)
-        // and that its guard held back (walls/wall_crossings.hpp).
+        // and that /fluid/no_penetration held back (walls/wall_crossings.hpp).
         : out_(file,
                "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
                "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
@@ -443,7 +443,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     }
     {
         // Fluid points that crossed into a wall: zero for a wall that holds;
-        // and those its guard held back: few for a wall whose pressure holds.
+        // and those /fluid/no_penetration held back: few where the walls' pressure holds.
         const WallCrossings& walls = simulation.wall_crossings();
         Json crossed = {{"total", walls.total_crossed()}},
              held = {{"total", walls.total_held_back()}};
@@ -455,11 +455,12 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
         summary["wall_held_back"] = held;
         if (walls.total_crossed() > 0)
             log->warn(
-                "{} fluid points crossed into walls ({}): the walls leak (see /fluid/wall_guard)",
+                "{} fluid points crossed into walls ({}): the walls leak (see "
+                "/fluid/no_penetration)",
                 walls.total_crossed(), crossed.dump());
         if (walls.total_held_back() > 0)
             log->info(
-                "the walls' guard held back {} fluid points ({}); {} per 1000 point-steps",
+                "no_penetration held back {} fluid points ({}); {} per 1000 point-steps",
                 walls.total_held_back(), held.dump(),
                 1000.0 * static_cast<double>(walls.total_held_back()) / std::max(1.0, point_steps));
     }

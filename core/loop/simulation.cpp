@@ -115,10 +115,21 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         if (model.wall_density == WallDensity::Extrapolated) {
             const CallSite inverting =
                 CallSite::setup("inverting the equation of state", &scene.source);
-            model.wall_pressure = call_plugin(model.eos_origin, inverting, [&] {
-                return ExtrapolatedWallPressure(*model.eos, model.rest_density, min_density_ratio_,
-                                                max_density_ratio_);
-            });
+            const std::vector<double> rho = ExtrapolatedWallPressure::sample_densities(
+                model.rest_density, min_density_ratio_, max_density_ratio_);
+            std::vector<double> p(rho.size());
+            call_plugin(model.eos_origin, inverting,
+                        [&] { model.eos->pressure(rho.data(), p.data(), rho.size()); });
+            if (const std::size_t k = first_non_finite(p.data(), p.size()); k < p.size())
+                throw_plugin_fault(
+                    model.eos_origin, inverting, "returned a non-finite value",
+                    "p(" + format_number(rho[k]) + ") = " + format_number(p[k]) + " Pa");
+            try {
+                model.wall_pressure = ExtrapolatedWallPressure(rho, p);
+            } catch (const std::invalid_argument& e) {
+                throw_plugin_fault(model.eos_origin, inverting, "returned an invalid value",
+                                   e.what());
+            }
         }
         model.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
         fluid_ = std::move(model);
@@ -157,7 +168,7 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
                                                    [&] { return condition.opens_domain(); });
     }
     // Every wall is placed now.
-    crossings_ = WallCrossings(domain_, fluid_ && s["fluid"]["wall_guard"].get<bool>());
+    crossings_ = WallCrossings(domain_, fluid_ && s["fluid"]["no_penetration"].get<bool>());
     // The phases this scene runs, in the order of Simulation::step(); the others return at once.
     const bool bc = !boundaries_.empty();
     if (bc)

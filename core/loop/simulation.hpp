@@ -45,7 +45,7 @@ struct FluidModel {
     double sound_speed = 0;                                // the eos's, asked once at set-up
     ArtificialViscosity viscosity;                         // alpha = 0 unless the scene asks for it
     DensityDiffusion diffusion;                            // none unless the scene asks for it
-    WallDensity wall_density = WallDensity::Extrapolated;  // /fluid/wall_density
+    WallDensity wall_density = WallDensity::Continuity;  // /fluid/wall_density
     ExtrapolatedWallPressure wall_pressure;                // set up for WallDensity::Extrapolated
     bool walls_by_continuity() const { return wall_density == WallDensity::Continuity; }
     // Whether the walls have rows in the neighbour list (some phase sums over their neighbours).

@@ -85,7 +85,7 @@ std::vector<ParameterSpec> make_scene_members() {
                     .at_least(0)
                     .describe("alpha of Monaghan's artificial viscosity; 0 (off) in the paper's "
                               "scenes, about 0.01-0.1 to damp noise in validation tanks"),
-                boolean("wall_guard")
+                boolean("no_penetration")
                     .default_value(true)
                     .describe("stop a fluid point whose step would take it into a wall where "
                               "its path meets the wall's face, its velocity into the wall "
@@ -109,14 +109,15 @@ std::vector<ParameterSpec> make_scene_members() {
                               "gathers twice the values per instruction (faster; the sums "
                               "carry about 1e-7 relative error per term); positions, velocities, "
                               "densities and their integration stay in double"),
-                choice("wall_density", {"extrapolated", "continuity", "rest"})
-                    .default_value("extrapolated")
-                    .describe("how wall points get their pressure and density: 'extrapolated' "
-                              "(from the fluid around them plus the hydrostatic step to the "
-                              "wall, Adami, Hu and Adams 2012: walls that hold), 'continuity' "
-                              "(dynamic boundary points, density by the continuity equation) or "
-                              "'rest' (always rho0, so p = 0, the paper's literal walls, which "
-                              "leak)"),
+                choice("wall_density", {"continuity", "extrapolated", "rest"})
+                    .default_value("continuity")
+                    .describe("how wall points get their pressure and density: 'continuity' "
+                              "(dynamic boundary points, density by the continuity equation: "
+                              "walls of closed tanks), 'extrapolated' (from the fluid around "
+                              "them plus the hydrostatic step to the wall, Adami, Hu and Adams "
+                              "2012: walls under a flow that slides along them, where "
+                              "continuity walls run away) or 'rest' (always rho0, so p = 0, "
+                              "the paper's literal walls, which leak)"),
                 vector("hydrostatic_surface")
                     .optional()
                     .unit_of("m")

@@ -15,21 +15,26 @@ namespace {
 constexpr int samples = 1 << 16;
 }  // namespace
 
-ExtrapolatedWallPressure::ExtrapolatedWallPressure(const EquationOfState& eos, double rest_density,
-                                                   double lowest, double highest)
-    : rho_lowest_(lowest * rest_density), drho_((highest - lowest) * rest_density / (samples - 1)) {
+std::vector<double> ExtrapolatedWallPressure::sample_densities(double rest_density, double lowest,
+                                                               double highest) {
     std::vector<double> rho(samples);
+    const double step = (highest - lowest) * rest_density / (samples - 1);
     for (int k = 0; k < samples; ++k)
-        rho[static_cast<std::size_t>(k)] = rho_lowest_ + k * drho_;
-    pressure_.resize(samples);
-    eos.pressure(rho.data(), pressure_.data(), rho.size());
+        rho[static_cast<std::size_t>(k)] = lowest * rest_density + k * step;
+    return rho;
+}
+
+ExtrapolatedWallPressure::ExtrapolatedWallPressure(const std::vector<double>& densities,
+                                                   const std::vector<double>& pressures)
+    : rho_lowest_(densities.front()), drho_(densities[1] - densities[0]), pressure_(pressures) {
     for (std::size_t k = 1; k < pressure_.size(); ++k)
         if (!(pressure_[k] > pressure_[k - 1]))
             throw std::invalid_argument(
                 "extrapolated walls need a pressure that grows with density; the equation of "
                 "state gives p(" +
-                std::to_string(rho[k]) + ") = " + std::to_string(pressure_[k]) + " Pa after p(" +
-                std::to_string(rho[k - 1]) + ") = " + std::to_string(pressure_[k - 1]) + " Pa");
+                std::to_string(densities[k]) + ") = " + std::to_string(pressure_[k]) +
+                " Pa after p(" + std::to_string(densities[k - 1]) +
+                ") = " + std::to_string(pressure_[k - 1]) + " Pa");
 }
 
 double ExtrapolatedWallPressure::density_for(double p) const {

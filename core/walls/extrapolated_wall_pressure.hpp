@@ -27,7 +27,6 @@
 
 #include "fluid/kernel_table.hpp"
 #include "neighbors/neighbour_list.hpp"
-#include "swell/equation_of_state.hpp"
 #include "swell/particle_store.hpp"
 
 namespace swell {
@@ -35,10 +34,13 @@ namespace swell {
 class ExtrapolatedWallPressure {
   public:
     ExtrapolatedWallPressure() = default;
-    // Tabulates the equation of state on [lowest, highest] x rest_density to
-    // invert it (any monotone plugin): a wall's density for its pressure.
-    ExtrapolatedWallPressure(const EquationOfState& eos, double rest_density, double lowest,
-                             double highest);
+    // The densities at which to sample the equation of state to invert it
+    // (any monotone plugin): [lowest, highest] x rest_density.
+    static std::vector<double> sample_densities(double rest_density, double lowest, double highest);
+    // From the pressures at those densities; throws std::invalid_argument
+    // naming the first sample where the pressure does not grow with density.
+    ExtrapolatedWallPressure(const std::vector<double>& densities,
+                             const std::vector<double>& pressures);
 
     // Sets "pressure" and "density" of every wall point from its fluid
     // neighbours; needs the walls' rows in the neighbour list.
@@ -49,8 +51,8 @@ class ExtrapolatedWallPressure {
     double density_for(double p) const;
 
   private:
-    double rho_lowest_ = 0, drho_ = 0;
-    std::vector<double> pressure_;  // p(rho_lowest_ + k drho_), increasing
+    double rho_lowest_ = 0, drho_ = 0;  // the samples' densities
+    std::vector<double> pressure_;      // p(rho_lowest_ + k drho_), increasing
 };
 
 }  // namespace swell

@@ -44,7 +44,7 @@ std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vecto
     return entry;
 }
 
-WallCrossings::WallCrossings(const Domain& domain, bool guard) : guard_(guard) {
+WallCrossings::WallCrossings(const Domain& domain, bool hold_back) : hold_back_(hold_back) {
     for (const WallRegion& r : domain.walls) {
         auto at = std::find(names_.begin(), names_.end(), r.name);
         if (at == names_.end()) {
@@ -66,7 +66,7 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
     const VectorColumns u = particles.vector(field::velocity);
     const VectorColumns u_half = particles.vector(field::velocity_half);
     const Kind* kind = particles.kind();
-    const bool guard = guard_;
+    const bool hold_back = hold_back_;
     for (std::size_t r = 0; r < domain.walls.size(); ++r) {
         const WallRegion& wall = domain.walls[r];
         std::int64_t entered = 0;
@@ -87,7 +87,7 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
             if (!e)
                 continue;
             ++entered;
-            if (!guard)
+            if (!hold_back)
                 continue;
             // Back to where the path met the face, on it exactly (the open box
             // leaves it outside); no velocity into the wall.
@@ -100,7 +100,7 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
             if (into * u.c[a][i] > 0)
                 u.c[a][i] = 0;
         }
-        (guard ? held_back_ : crossed_)[name_of_region_[r]] += entered;
+        (hold_back ? held_back_ : crossed_)[name_of_region_[r]] += entered;
     }
 }
 

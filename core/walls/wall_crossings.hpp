@@ -30,18 +30,19 @@ std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vecto
                                    int dimension);
 
 // The walls of a domain by name (several boxes may share one), the running
-// count of fluid points that crossed into each, and optionally a guard that
-// holds them back: a point whose step would take it into a wall is stopped
-// where its path meets the wall's face, its velocity into the wall
-// cancelled (an inelastic wall; no energy is added). The guard is the
-// backstop of a wall model that almost holds: with the extrapolated walls
-// the surfing channel's floor still let through about one point in ten
-// steps (docs/decisions.md); a point put back is counted as held back, not
-// as crossed, so the two counts together show how good the walls' pressure is.
+// count of fluid points that crossed into each, and optionally (scene:
+// /fluid/no_penetration) a correction that holds them back: a point whose
+// step would take it into a wall is stopped where its path meets the wall's
+// face, its velocity into the wall cancelled (an inelastic wall; no energy
+// is added). It is the backstop of a wall model that almost holds: with the
+// extrapolated walls the surfing channel's floor still let through about one
+// point in ten steps (docs/decisions.md); a point put back is counted as held
+// back, not as crossed, so the two counts together show how well the walls'
+// pressure holds.
 class WallCrossings {
   public:
     WallCrossings() = default;
-    WallCrossings(const Domain& domain, bool guard);
+    WallCrossings(const Domain& domain, bool hold_back);
 
     // After the drift of a step of length dt: every fluid point moved from
     // x - u_half dt to x, where x is not yet wrapped on periodic axes.
@@ -52,7 +53,7 @@ class WallCrossings {
     const std::vector<std::int64_t>& held_back() const { return held_back_; }
     std::int64_t total_crossed() const;
     std::int64_t total_held_back() const;
-    bool guards() const { return guard_; }
+    bool holds_back() const { return hold_back_; }
     // A checkpoint's counts, in the order of names() (as many: checked by the caller).
     void restore(const std::vector<std::int64_t>& crossed,
                  const std::vector<std::int64_t>& held_back);
@@ -61,7 +62,7 @@ class WallCrossings {
     std::vector<std::string> names_;
     std::vector<std::size_t> name_of_region_;  // index into names_ for each domain.walls[r]
     std::vector<std::int64_t> crossed_, held_back_;
-    bool guard_ = false;
+    bool hold_back_ = false;
 };
 
 }  // namespace swell

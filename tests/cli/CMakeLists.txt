@@ -102,6 +102,12 @@ swell_cli_test(plugin.eos_nan_mid_run 1
   "^swell: run failed: eos 'nan_above_rest' \\(/fluid/eos\\) from /.*/broken_nan_models\\.so returned a non-finite value during 'fluid forces' at step [1-9][0-9]*, t = [0-9.]+ s: a pressure of nan Pa for the density 100[0-9.]+ kg/m\\^3 of (fluid|wall) point [0-9]+$"
   ENV "${broken}/nan_models"
   -- run ${valid} "--set=/fluid/eos={\"type\":\"nan_above_rest\"}" --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/nan_eos)
+# Extrapolated walls invert the equation of state over the health check's
+# density band at set-up: a NaN anywhere in it is found before the run.
+swell_cli_test(plugin.eos_nan_found_by_extrapolated_walls 2
+  "/fluid/eos: eos 'nan_above_rest' from /.*/broken_nan_models\\.so returned a non-finite value during 'inverting the equation of state': p\\(1001\\.0[0-9]+\\) = nan Pa"
+  ENV "${broken}/nan_models"
+  -- validate ${valid} "--set=/fluid/eos={\"type\":\"nan_above_rest\"}" "--set=/fluid/wall_density=\"extrapolated\"")
 swell_cli_test(plugin.kernel_nan_at_setup 2
   "/fluid/kernel: kernel 'nan_kernel' from /.*/broken_nan_models\\.so returned a non-finite value during 'tabulating the kernel': a value or derivative that is not finite at q = 1\\.000488"
   ENV "${broken}/nan_models"

@@ -100,7 +100,8 @@ TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
 
 // The inverse of the equation of state that gives the walls their density.
 TEST(ExtrapolatedWallPressure, InvertsTheEquationOfState) {
-    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json");
+    auto scene =
+        load("scenes/hydrostatic/hydrostatic_2d.json", {"/fluid/wall_density=\"extrapolated\""});
     swell::Simulation s(scene);
     const swell::ExtrapolatedWallPressure& walls = s.fluid()->wall_pressure;
     for (const double rho : {1000.0, 1000.5, 1012.0, 1100.0, 1400.0}) {
@@ -116,7 +117,8 @@ TEST(ExtrapolatedWallPressure, InvertsTheEquationOfState) {
 // support's edge from the nearest fluid: no fluid point sees it, and it
 // keeps p = 0.
 TEST(ExtrapolatedWallPressure, FloorCarriesTheHydrostaticPressure) {
-    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json", {"/time/end=0.01"});
+    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json",
+                      {"/time/end=0.01", "/fluid/wall_density=\"extrapolated\""});
     swell::Simulation s(scene);
     run_to_end(s);
     const auto& p = s.particles();
@@ -138,26 +140,31 @@ TEST(ExtrapolatedWallPressure, FloorCarriesTheHydrostaticPressure) {
 }
 
 // The 2D dam break's surge hits the far wall at 2.6 m/s: the paper's
-// rest-density walls let fluid into the tank's walls, the extrapolated ones do not.
-TEST(WallCrossings, RestWallsLeakExtrapolatedWallsHold) {
+// rest-density walls let fluid into the tank's walls, the dynamic and the
+// extrapolated ones do not.
+TEST(WallCrossings, RestWallsLeakDynamicAndExtrapolatedWallsHold) {
     auto leaky = load("scenes/dam_break/dam_break_2d.json",
-                      {"/fluid/wall_density=\"rest\"", "/fluid/wall_guard=false"});
+                      {"/fluid/wall_density=\"rest\"", "/fluid/no_penetration=false"});
     swell::Simulation rest(leaky);
     run_to_end(rest);
     EXPECT_GT(rest.wall_crossings().total_crossed(), 5);
     ASSERT_EQ(rest.wall_crossings().names(), std::vector<std::string>{"tank_0"});
 
-    // The pressure alone holds: the guard is off, and would not have been needed.
-    auto holding = load("scenes/dam_break/dam_break_2d.json", {"/fluid/wall_guard=false"});
-    swell::Simulation extrapolated(holding);
-    EXPECT_EQ(extrapolated.fluid()->wall_density, swell::WallDensity::Extrapolated);
-    run_to_end(extrapolated);
-    EXPECT_EQ(extrapolated.wall_crossings().total_crossed(), 0);
+    // The pressure alone holds, by continuity or extrapolated: no_penetration
+    // is off, and would not have been needed.
+    for (const std::string walls : {"continuity", "extrapolated"}) {
+        auto holding =
+            load("scenes/dam_break/dam_break_2d.json",
+                 {"/fluid/wall_density=\"" + walls + "\"", "/fluid/no_penetration=false"});
+        swell::Simulation s(holding);
+        run_to_end(s);
+        EXPECT_EQ(s.wall_crossings().total_crossed(), 0) << walls;
+    }
 }
 
-// The guard holds back what the leaky walls let through: no fluid point
+// no_penetration holds back what the leaky walls let through: no fluid point
 // ends a step inside the walls, and every one it stopped is counted.
-TEST(WallCrossings, TheGuardHoldsBackWhatRestWallsLetThrough) {
+TEST(WallCrossings, NoPenetrationHoldsBackWhatRestWallsLetThrough) {
     auto scene = load("scenes/dam_break/dam_break_2d.json", {"/fluid/wall_density=\"rest\""});
     swell::Simulation s(scene);
     const std::vector<swell::WallRegion> walls = s.domain().walls;
