@@ -1,11 +1,13 @@
+#include "drain_boundary.hpp"
 #include "free_boundary.hpp"
 #include "inflow_boundary.hpp"
 #include "periodic_boundary.hpp"
 #include "wall_patch.hpp"
 
-SWELL_PLUGIN("boundaries", "1.1") {
+SWELL_PLUGIN("boundaries", "1.2") {
     registrar.add<swell::plugins::PeriodicBoundary>();
     registrar.add<swell::plugins::InflowBoundary>();
     registrar.add<swell::plugins::FreeBoundary>();
     registrar.add<swell::plugins::WallPatch>();
+    registrar.add<swell::plugins::DrainBoundary>();
 }

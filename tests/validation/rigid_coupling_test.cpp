@@ -72,6 +72,7 @@ TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
         (late_max - late_min) / 2);
     EXPECT_NEAR(mean, expected, 0.5 * scene.resolved["fluid"]["spacing"].get<double>());
     EXPECT_LT(late_max - late_min, early_max - early_min);
+    EXPECT_EQ(simulation.wall_crossings().total_crossed(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(DensityRatios, FloatingBox, ::testing::Values(0.5, 0.3));

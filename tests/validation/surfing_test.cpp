@@ -83,6 +83,13 @@ TEST(Surfing, QuickVariantRunsWithTheControllerAndThePointBalanceCloses) {
     const double controlled = scene.resolved["time"]["end"].get<double>() -
                               scene.resolved["bodies"][0]["hold_until"].get<double>();
     EXPECT_EQ(board.tracking_steps, std::llround(controlled / tau));
+    // The extrapolated floor holds, with no_penetration as its backstop: no
+    // fluid crossed it, and the backstop acted on few points (it held back
+    // 3 in 10,000 point-steps at full resolution; the rest-density floor let
+    // 2.7 a step through).
+    EXPECT_EQ(s.wall_crossings().total_crossed(), 0);
+    std::printf("quick surfing: no_penetration held back %lld fluid points\n",
+                static_cast<long long>(s.wall_crossings().total_held_back()));
     std::printf("quick surfing: mean |Z - Z~| = %.4f over %lld controlled steps\n",
                 board.tracking_error_sum / static_cast<double>(board.tracking_steps),
                 board.tracking_steps);

@@ -70,6 +70,7 @@ struct FrontComparison {
     double worst_shifted_error = 0;  // the largest error once the data's T is moved by that delay
     double speed = 0;                // dZ/dT of the run over T in [2.5, 3]
     double data_speed = 0;           // dZ/dT of the data over T in [2.5, 3]
+    std::int64_t wall_crossings = 0;  // fluid points that crossed into the tank's walls
 };
 
 // Relative errors of the run's front against the data over T in [0.5, 3],
@@ -127,6 +128,7 @@ FrontComparison compare_front(swell::LoadedScene scene, double a) {
     c.speed = (interpolate(front, 3.0) - interpolate(front, 2.5)) / 0.5;
     c.data_speed = (interpolate(data, 3.0) - interpolate(data, 2.5)) / 0.5;
     std::printf("  front speed over T in [2.5, 3]: swell %.3f, data %.3f\n", c.speed, c.data_speed);
+    c.wall_crossings = simulation.wall_crossings().total_crossed();
     return c;
 }
 
@@ -168,6 +170,7 @@ static void expect_hydrostatic_tank(const std::vector<std::string>& sets) {
     EXPECT_NEAR(-slope / (rho0 * g), 1.0, 0.03);
     EXPECT_NEAR(bottom / (rho0 * g * depth), 1.0, 0.05);
     EXPECT_LT(simulation.max_density_deviation(), 0.01);
+    EXPECT_EQ(simulation.wall_crossings().total_crossed(), 0);
     // Noise decays: the kinetic energy of the last half second is below the
     // peak of the first second, and small against the potential energy scale
     // of a 0.2 m column (rho0 g H^2 / 2 * width = 98 J per metre).
@@ -188,6 +191,12 @@ TEST(Hydrostatic, Tank2dPressureGrowsLinearlyWithDepth) {
 // their rounding (1e-7 of a term) is far below the 1% the bounds allow.
 TEST(Hydrostatic, Tank2dInSinglePrecisionPressureGrowsLinearlyWithDepth) {
     expect_hydrostatic_tank({"/fluid/precision=single"});
+}
+
+// The same bounds with density diffusion on (Fourtakas et al.'s form, which
+// leaves the hydrostatic density gradient alone, as it must here).
+TEST(Hydrostatic, Tank2dWithDensityDiffusionPressureGrowsLinearlyWithDepth) {
+    expect_hydrostatic_tank({"/fluid/density_diffusion=\"fourtakas\""});
 }
 
 // Total fluid mass in a closed tank: points are neither lost nor created and
@@ -250,6 +259,24 @@ TEST(DamBreak, Front2dFollowsMartinMoyce) {
     EXPECT_LE(c.origin_shift, 0.4);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
+    EXPECT_EQ(c.wall_crossings, 0);
+}
+
+// With density diffusion on (delta = 0.1, both forms), the same bounds: the
+// term smooths the pressure, it does not slow the front (docs/decisions.md
+// gives the three fronts side by side).
+TEST(DamBreak, Front2dWithDensityDiffusionFollowsMartinMoyce) {
+    for (const std::string form : {"molteni_colagrossi", "fourtakas"}) {
+        const FrontComparison c = compare_front(
+            load("dam_break/dam_break_2d.json", {"/fluid/density_diffusion=\"" + form + "\""}),
+            0.1);
+        EXPECT_LT(c.worst_shifted_error, 0.10) << form;
+        EXPECT_GE(c.origin_shift, 0.1) << form;
+        EXPECT_LE(c.origin_shift, 0.4) << form;
+        EXPECT_LT(c.worst_error, 0.20) << form;
+        EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10) << form;
+        EXPECT_EQ(c.wall_crossings, 0) << form;
+    }
 }
 
 // The 2D front with the pair sums in single precision: the same bounds, and
@@ -277,4 +304,5 @@ TEST(DamBreak, Front3dCoarseFollowsMartinMoyce) {
     EXPECT_LE(c.origin_shift, 0.4);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.15);
+    EXPECT_EQ(c.wall_crossings, 0);
 }
