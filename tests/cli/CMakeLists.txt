@@ -52,6 +52,11 @@ swell_cli_test(strict_refuses_large_step 2 "/time/step 0.005 s exceeds the stabi
 swell_cli_test(blow_up_stops_with_cause 1 "run stopped at step [0-9]+, t = .* s: fluid point [0-9]+ at .*likely cause: the time step 0.003 s exceeds the stability limit"
                -- run ${valid} --set /time/step=0.003 --set /time/end=0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/blow_up)
 
+# A body whose centre of mass leaves the domain across a face that does not
+# wrap: exit 1, the body, the step, where it is.
+swell_cli_test(body_leaves_domain 1 "^swell: run failed: step 361, t = 0.09025 s: body 'stone' left the domain: its centre of mass is at \\(0.5, 1.00[0-9]*, 0\\) m, above y = 1 "
+               -- run body_thrown_out_2d.json --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/body_out)
+
 # Broken plugins (tests/plugins/broken), one on the search path at a time.
 set(broken "${SWELL_BROKEN_PLUGIN_ROOT}")
 swell_cli_test(plugin.missing_entry_point 2 "missing_entry_point.so is not a swell plugin: it has no 'swell_plugin_entry' symbol"
