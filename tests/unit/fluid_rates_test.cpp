@@ -190,3 +190,84 @@ TEST(FluidRates, PressureForcesBalanceInBothPrecisions) {
 }
 
 }  // namespace
+
+namespace {
+// The density-diffusion part of every point's density rate: the rates with
+// the term on less those without.
+std::vector<double> diffusion_part(Block& block, swell::DensityDiffusion::Type type,
+                                   const Eigen::Vector3d& gravity) {
+    const CubicSpline3d kernel;
+    const swell::KernelTable table(kernel, block.h, 3);
+    swell::CellList cells;
+    cells.build(block.store, block.domain, table.radius());
+    swell::NeighbourList neighbours;
+    std::array<bool, swell::kind_count> rows{};
+    rows[static_cast<int>(Kind::Fluid)] = true;
+    neighbours.build(cells, block.store, rows);
+    swell::PairTerms terms;
+    swell::compute_accelerations(block.store, neighbours, table, gravity, {}, terms);
+    swell::compute_density_rates(block.store, neighbours, table, false, terms);
+    const std::vector<double> without(block.store.scalar(field::density_rate),
+                                      block.store.scalar(field::density_rate) + block.store.size());
+    swell::DensityDiffusion d;
+    d.type = type;
+    d.h = block.h;
+    d.sound_speed = 20;
+    d.rest_density = 1000;
+    d.gravity = gravity;
+    swell::compute_density_rates(block.store, neighbours, table, false, terms, d);
+    std::vector<double> part(without.size());
+    for (std::size_t i = 0; i < part.size(); ++i)
+        part[i] = block.store.scalar(field::density_rate)[i] - without[i];
+    return part;
+}
+}  // namespace
+
+// delta-SPH moves density between pairs, equal and opposite: the fluid's
+// mass rate sum_i V_i drho_i gains nothing, in both forms; and it does
+// something (each point's part is not zero).
+TEST(DensityDiffusion, MovesDensityBetweenPairsWithoutMakingMass) {
+    using Type = swell::DensityDiffusion::Type;
+    for (const Type type : {Type::MolteniColagrossi, Type::Fourtakas}) {
+        Block block;
+        const std::vector<double> part = diffusion_part(block, type, Eigen::Vector3d(0, -9.81, 0));
+        const double* m = block.store.scalar(field::mass);
+        const double* rho = block.store.scalar(field::density);
+        double sum = 0, scale = 0;
+        for (std::size_t i = 0; i < part.size(); ++i) {
+            sum += m[i] / rho[i] * part[i];
+            scale += std::abs(m[i] / rho[i] * part[i]);
+        }
+        EXPECT_GT(scale, 0);
+        EXPECT_LT(std::abs(sum), 1e-12 * scale) << static_cast<int>(type);
+    }
+}
+
+// A fluid at rest in hydrostatic balance, rho = rho0 (1 + rho0 g.(x - x_s) / c0^2)
+// to first order: Fourtakas et al.'s form leaves it alone (to rounding),
+// Molteni and Colagrossi's diffuses it towards uniform density (the
+// deeper, denser points lose density), which is why the former is the one
+// for scenes under gravity.
+TEST(DensityDiffusion, FourtakasLeavesAHydrostaticColumnAloneMolteniDoesNot) {
+    using Type = swell::DensityDiffusion::Type;
+    const Eigen::Vector3d g(0, -9.81, 0);
+    auto hydrostatic = [&](Block& block) {
+        double* rho = block.store.scalar(field::density);
+        for (std::size_t i = 0; i < block.store.size(); ++i) {
+            const double y = block.store.vector_at(field::position, i)[1];
+            rho[i] = 1000 * (1 + 1000 * 9.81 * (0.16 - y) / (1000 * 20 * 20));
+        }
+    };
+    Block a, b;
+    hydrostatic(a);
+    hydrostatic(b);
+    const std::vector<double> fourtakas = diffusion_part(a, Type::Fourtakas, g);
+    const std::vector<double> molteni = diffusion_part(b, Type::MolteniColagrossi, g);
+    double largest_fourtakas = 0, largest_molteni = 0;
+    for (std::size_t i = 0; i < fourtakas.size(); ++i) {
+        largest_fourtakas = std::max(largest_fourtakas, std::abs(fourtakas[i]));
+        largest_molteni = std::max(largest_molteni, std::abs(molteni[i]));
+    }
+    EXPECT_GT(largest_molteni, 1.0);  // kg/m^3/s: a visible drift
+    EXPECT_LT(largest_fourtakas, 1e-9 * largest_molteni);
+}
