@@ -59,7 +59,13 @@ def best_shift(T, Z, data):
 def label_of(run):
     try:
         scene = json.loads((run / "scene.resolved.json").read_text())
-        return f"{scene['dimension']}D, dx = {scene['fluid']['spacing'] * 1000:g} mm"
+        label = f"{scene['dimension']}D, dx = {scene['fluid']['spacing'] * 1000:g} mm"
+        diffusion = scene["fluid"].get("density_diffusion", "none")
+        if diffusion != "none":  # the run's optional physics, so that runs side by side differ
+            label += f", {diffusion} {scene['fluid']['density_diffusion_delta']:g}"
+        if scene["fluid"].get("artificial_viscosity", 0) > 0:
+            label += f", alpha {scene['fluid']['artificial_viscosity']:g}"
+        return label
     except (OSError, KeyError, ValueError):
         return run.name
 
