@@ -9,12 +9,18 @@ add_library(swell_core SHARED
   plugin/plugin_fault.cpp
   plugin/finite_outputs.cpp
   scene/json_locator.cpp
+  scene/input_json.cpp
+  scene/plain_name.cpp
+  scene/memory_budget.cpp
+  scene/point_estimate.cpp
+  scene/placement_check.cpp
   scene/scene_source.cpp
   scene/scene_spec.cpp
   scene/scene_validator.cpp
   scene/scene_loader.cpp
   scene/scene_reference.cpp
   geometry/lattice.cpp
+  geometry/lattice_range.cpp
   geometry/tank.cpp
   neighbors/cell_list.cpp
   neighbors/neighbour_list.cpp
@@ -81,7 +87,7 @@ if(SWELL_NATIVE)
     fluid/fluid_rates.cpp PROPERTIES COMPILE_OPTIONS "${hot_loop_flags};${SWELL_HOT_LOOP_FLAGS}")
 endif()
 
-add_executable(swell cli/main.cpp)
+add_executable(swell cli/main.cpp cli/command_line.cpp)
 target_include_directories(swell PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swell PRIVATE swell_core)
 

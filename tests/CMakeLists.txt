@@ -13,6 +13,7 @@ endif()
 add_subdirectory(controllers)
 add_subdirectory(rigid)
 add_subdirectory(boundaries)
+add_subdirectory(input)
 
 # The linearised surfer model (issue 5's tool): mu = mu_actual must give the
 # poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.

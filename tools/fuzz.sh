@@ -22,9 +22,12 @@ cmake --build build-fuzz --target "${targets[@]}" kernels eos boundaries control
 export SWELL_PLUGIN_PATH="$PWD/build-fuzz/lib/swell/plugins" OMP_NUM_THREADS=1
 for n in "${names[@]}"; do
   mkdir -p "build-fuzz/$n/corpus"
-  # New inputs go to build-fuzz/NAME/corpus; the repository's corpus seeds it.
+  # New inputs go to build-fuzz/NAME/corpus; the repository's corpus seeds it;
+  # tests/fuzz/NAME.dict, where there is one, gives it the input's words.
+  dict=()
+  [ -f "tests/fuzz/$n.dict" ] && dict=(-dict="../../tests/fuzz/$n.dict")
   (cd "build-fuzz/$n" && "../bin/fuzz_$n" -max_total_time="$seconds" -rss_limit_mb=4096 \
-       -max_len=65536 -print_final_stats=1 corpus "../../tests/fuzz/corpus/$n" > fuzz.log 2>&1; \
+       -max_len=65536 -print_final_stats=1 "${dict[@]}" corpus "../../tests/fuzz/corpus/$n" > fuzz.log 2>&1; \
    echo "exit $?" >> fuzz.log) &
 done
 wait

@@ -4,6 +4,7 @@
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
+#include "scene/input_json.hpp"
 
 namespace swell {
 
@@ -80,12 +81,12 @@ CheckpointContents parse_checkpoint(const std::string& in, const std::string& na
     const std::size_t body = in.size() - 8;
     const auto stored = read_at<std::uint64_t>(in, body);
     CheckpointContents contents;
-    try {
-        contents.header = nlohmann::json::parse(in.substr(fixed_head, header_size));
-    } catch (const std::exception&) {
+    if (const auto fault = read_input_json(in.substr(fixed_head, header_size), contents.header)) {
         if (stored != fnv1a(in.data(), body))
             throw refuse("truncated or corrupt (the checksum does not match)");
-        throw refuse("corrupt header (not JSON)");
+        throw refuse(fault->kind == JsonFault::Kind::syntax
+                         ? std::string("corrupt header (not JSON)")
+                         : "corrupt header (" + fault->describe() + ")");
     }
     std::size_t at = fixed_head + header_size;
     std::size_t expected = 0;

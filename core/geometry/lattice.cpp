@@ -1,16 +1,29 @@
 #include "geometry/lattice.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace swell {
 
+double cells_along(double extent, double spacing) {
+    const double n = std::floor(extent / spacing + 1e-9);
+    return n > 0 ? n : 0.0;  // also for NaN
+}
+
 std::vector<Eigen::Vector3d> fill_box(const Eigen::Vector3d& min, const Eigen::Vector3d& max,
                                       double spacing, int dimension) {
-    int n[3] = {1, 1, 1};
+    double cells[3] = {1, 1, 1};
     for (int d = 0; d < dimension; ++d)
-        // The small slack keeps 0.18/0.02 = 8.999999... from losing a layer.
-        n[d] = std::max(0, static_cast<int>(std::floor((max[d] - min[d]) / spacing + 1e-9)));
+        cells[d] = cells_along(max[d] - min[d], spacing);
+    // Counted before any cast: a box one spacing thin along y may be 1e12 long along x.
+    if (cells[0] == 0 || cells[1] == 0 || cells[2] == 0)
+        return {};
+    if (cells[0] * cells[1] * cells[2] > 4294967296.0)
+        throw std::length_error("a box of " + std::to_string(cells[0] * cells[1] * cells[2]) +
+                                " lattice points");
+    const int n[3] = {static_cast<int>(cells[0]), static_cast<int>(cells[1]),
+                      static_cast<int>(cells[2])};
     std::vector<Eigen::Vector3d> points;
     points.reserve(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
     for (int k = 0; k < n[2]; ++k)

@@ -1,7 +1,9 @@
 #include "geometry/tank.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "geometry/lattice.hpp"
 
 namespace swell {
 
@@ -9,9 +11,13 @@ std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
                                         const Eigen::Vector3d& inner_max, double spacing,
                                         int layers, bool open_top, int dimension) {
     int n[3] = {1, 1, 1}, lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+    double all = 1;  // the points of the box walls and inside together, before any cast
+    for (int d = 0; d < dimension; ++d)
+        all *= cells_along(inner_max[d] - inner_min[d], spacing) + 2.0 * layers;
+    if (all > 4294967296.0)
+        throw std::length_error("a tank of " + std::to_string(all) + " lattice points");
     for (int d = 0; d < dimension; ++d) {
-        n[d] = std::max(
-            0, static_cast<int>(std::floor((inner_max[d] - inner_min[d]) / spacing + 1e-9)));
+        n[d] = static_cast<int>(cells_along(inner_max[d] - inner_min[d], spacing));
         lo[d] = -layers;
         hi[d] = n[d] + layers;
     }
@@ -34,6 +40,20 @@ std::vector<Eigen::Vector3d> tank_walls(const Eigen::Vector3d& inner_min,
                 points.push_back(p);
             }
     return points;
+}
+
+TankLattice tank_lattice(const Eigen::Vector3d& inner_min, const Eigen::Vector3d& inner_max,
+                         double spacing, int layers, bool open_top, int dimension) {
+    TankLattice t;
+    t.inner = box_lattice(inner_min, inner_max, spacing, dimension);
+    t.outer = t.inner;
+    for (int d = 0; d < dimension; ++d) {
+        t.outer[d].first = -layers;
+        t.outer[d].end = t.inner[d].end + layers;
+    }
+    if (open_top)
+        t.outer[dimension - 1].end = t.inner[dimension - 1].end;
+    return t;
 }
 
 }  // namespace swell

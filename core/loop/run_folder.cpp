@@ -9,6 +9,7 @@
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
+#include "scene/input_json.hpp"
 
 namespace swell::run_folder {
 
@@ -91,13 +92,11 @@ std::optional<std::string> run_status(const fs::path& folder) {
     if (!text)
         return std::nullopt;
     nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(*text);
-    } catch (const std::exception&) {
-        throw InputError(file.string() +
-                         ": expected the JSON summary a run writes, found text "
-                         "that is not JSON");
-    }
+    if (const auto fault = read_input_json(*text, j))
+        throw InputError(file.string() + ": expected the JSON summary a run writes, found " +
+                         (fault->kind == JsonFault::Kind::syntax
+                              ? std::string("text that is not JSON")
+                              : fault->describe()));
     if (!j.is_object() || !j.contains("status") || !j["status"].is_string())
         throw InputError(file.string() +
                          ": expected a JSON object with a string \"status\", found " +

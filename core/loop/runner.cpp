@@ -95,6 +95,47 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     RunResult result;
     const std::string name = scene.resolved["name"].get<std::string>();
     result.folder = options.out.empty() ? fs::path("runs") / name : options.out;
+
+    // Everything that can refuse the scene comes before anything is written:
+    // the simulation (plugins, points), the state it starts from and the
+    // stability guard. A refused scene leaves no run folder behind (and an
+    // existing one as it was).
+    Simulation simulation(scene);
+    // A resumed run's record of its outputs at the checkpoint (rolling checkpoints carry one).
+    std::optional<RunRecord> record;
+    std::optional<SeriesLengths> resume_lengths;
+    fs::path resumed_from;
+    std::vector<std::string> skipped_checkpoints;
+    if (options.resume) {
+        run_folder::ResumePoint point = run_folder::newest_resume_point(result.folder);
+        skipped_checkpoints = point.skipped;
+        resumed_from = point.checkpoint.file;
+        simulation.restore_checkpoint(point.contents, resumed_from.string(),
+                                      Simulation::Restored::continued);
+        record = read_run_record(point.contents.header["run"], resumed_from);
+        resume_lengths = record->series;
+    } else if (!options.from.empty()) {
+        simulation.restore_checkpoint(read_checkpoint_file(options.from), options.from.string());
+    }
+    std::optional<std::string> step_warning;
+    std::string step_note;
+    if (simulation.fluid()) {
+        const auto limits = simulation.step_limits();
+        const double limit = std::min(limits.acoustic, limits.force);
+        if (simulation.time_step() > limit) {
+            std::ostringstream m;
+            m << "/time/step " << simulation.time_step() << " s exceeds the stability limit "
+              << limit << " s (" << limits.text << ")";
+            if (options.strict)
+                throw InputError(m.str() + "; refused because of --strict");
+            step_warning = m.str();
+        } else {
+            std::ostringstream m;
+            m << "time step " << simulation.time_step() << " s within the limits: " << limits.text;
+            step_note = m.str();
+        }
+    }
+
     std::error_code ec;
     fs::create_directories(result.folder, ec);
     if (ec)
@@ -114,33 +155,24 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     if (!options.resume)
         write_file_atomically(result.folder / run_folder::resolved_scene,
                               scene.resolved.dump(2) + "\n", Sync::to_disk);
-    // A resumed run appends to the log of the run it continues.
-    auto log = make_run_log("run", result.folder / run_folder::log, "", options.resume);
+    // A resumed run appends to the log of the run it continues; --quiet
+    // leaves the console warnings and errors only (log.txt has everything).
+    auto log =
+        make_run_log("run", result.folder / run_folder::log, "", options.resume, options.quiet);
     log->info("swell {} {} scene '{}' from {} into {}", SWELL_SDK_VERSION_STRING,
               options.resume ? "resuming" : "running", name, scene.source.file,
               result.folder.string());
-
-    Simulation simulation(scene);
-    // A resumed run's record of its outputs at the checkpoint (rolling checkpoints carry one).
-    std::optional<RunRecord> record;
-    std::optional<SeriesLengths> resume_lengths;
-    fs::path resumed_from;
+    for (const auto& warning : scene.warnings)
+        log->warn("{}", warning);
     if (options.resume) {
-        run_folder::ResumePoint point = run_folder::newest_resume_point(result.folder);
-        for (const auto& why : point.skipped)
+        for (const auto& why : skipped_checkpoints)
             log->warn("skipped a rolling checkpoint: {}", why);
-        resumed_from = point.checkpoint.file;
-        simulation.restore_checkpoint(point.contents, resumed_from.string(),
-                                      Simulation::Restored::continued);
-        record = read_run_record(point.contents.header["run"], resumed_from);
-        resume_lengths = record->series;
         // Whatever the interrupted run did after this checkpoint is done again.
         run_folder::remove_rolling_checkpoints_after(result.folder, simulation.steps());
         run_folder::remove_unfinished_writes(result.folder);
         log->info("resuming from rolling checkpoint {} at step {}, t = {} s", resumed_from.string(),
                   simulation.steps(), simulation.time());
     } else if (!options.from.empty()) {
-        simulation.restore_checkpoint(read_checkpoint_file(options.from), options.from.string());
         log->info("continuing from checkpoint {} at step {}, t = {} s", options.from.string(),
                   simulation.steps(), simulation.time());
     }
@@ -169,20 +201,10 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
             st.principal_inertia[0], st.principal_inertia[1], st.principal_inertia[2],
             b.hold_until > 0 ? fmt::format(", held until t = {} s", b.hold_until) : std::string());
     }
-    if (simulation.fluid()) {
-        const auto limits = simulation.step_limits();
-        const double limit = std::min(limits.acoustic, limits.force);
-        if (simulation.time_step() > limit) {
-            std::ostringstream m;
-            m << "/time/step " << simulation.time_step() << " s exceeds the stability limit "
-              << limit << " s (" << limits.text << ")";
-            if (options.strict)
-                throw InputError(m.str() + "; refused because of --strict");
-            log->warn("{}", m.str());
-        } else {
-            log->info("time step {} s within the limits: {}", simulation.time_step(), limits.text);
-        }
-    }
+    if (step_warning)
+        log->warn("{}", *step_warning);
+    else if (!step_note.empty())
+        log->info("{}", step_note);
 
     const Json& output = scene.resolved["output"];
     const double frame_every = output["every"].get<double>();

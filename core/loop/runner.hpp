@@ -12,7 +12,7 @@ namespace swell {
 struct RunOptions {
     std::filesystem::path out;   // run folder; empty = runs/<scene name>
     bool strict = false;         // refuse a time step over the stability limits
-    bool quiet = false;          // no progress lines
+    bool quiet = false;          // the console gets warnings and errors only: no progress, no info
     std::filesystem::path from;  // a checkpoint to continue from; empty = start at t = 0
     // Continue the run in `out` (which must be set) from its newest rolling
     // checkpoint: the scene must be the folder's scene.resolved.json, the

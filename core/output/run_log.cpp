@@ -7,9 +7,12 @@ namespace swell {
 
 std::shared_ptr<spdlog::logger> make_run_log(const std::string& name,
                                              const std::filesystem::path& file,
-                                             const std::string& console_prefix, bool append) {
+                                             const std::string& console_prefix, bool append,
+                                             bool quiet) {
     auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
     console->set_pattern("%^%l%$: " + console_prefix + "%v");
+    if (quiet)
+        console->set_level(spdlog::level::warn);
     auto to_file =
         std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), /*truncate=*/!append);
     to_file->set_pattern("[%Y-%m-%d %H:%M:%S.%e] %l: %v");

@@ -5,13 +5,14 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
+#include "output/atomic_file.hpp"
 #include "plugin/closest_match.hpp"
+#include "scene/input_json.hpp"
 #include "swell/abi.hpp"
 
 namespace swell {
@@ -92,10 +93,10 @@ void PluginRegistry::scan_manifests() {
                 files.push_back(entry.path());
         std::sort(files.begin(), files.end());  // a stable order, whatever the file system's
         for (const fs::path& file : files) {
-            std::ifstream in(file);
-            nlohmann::json manifest =
-                nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-            if (manifest.is_discarded() || !manifest.is_object() || !manifest.contains("library") ||
+            const std::optional<std::string> text = read_whole_file(file);
+            nlohmann::json manifest;
+            const bool read = text && !read_input_json(*text, manifest);
+            if (!read || !manifest.is_object() || !manifest.contains("library") ||
                 !manifest["library"].is_string() || !manifest.contains("provides") ||
                 !manifest["provides"].is_object())
                 throw InputError("plugin manifest " + file.string() +

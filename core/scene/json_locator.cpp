@@ -1,6 +1,10 @@
 #include "scene/json_locator.hpp"
 
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
+
+#include "scene/input_json.hpp"
 
 namespace swell {
 
@@ -35,10 +39,10 @@ namespace {
 class Scanner {
   public:
     Scanner(const std::string& text, std::map<std::string, SourcePosition>& values,
-            std::map<std::string, SourcePosition>& keys)
-        : text_(text), values_(values), keys_(keys) {}
+            std::map<std::string, SourcePosition>& keys, std::optional<DuplicateKey>& duplicate)
+        : text_(text), values_(values), keys_(keys), duplicate_(duplicate) {}
 
-    void run() { value(""); }
+    void run() { value("", 1); }
 
   private:
     void advance() {
@@ -70,22 +74,27 @@ class Scanner {
         return nlohmann::json::parse(text_.substr(start, i_ - start)).get<std::string>();
     }
 
-    void value(const std::string& pointer) {
+    // `level`: of the containers this value would open (the top one is 1).
+    void value(const std::string& pointer, int level) {
         skip_space();
         values_.emplace(pointer, here());
         if (i_ >= text_.size())
             return;
         const char c = text_[i_];
+        if ((c == '{' || c == '[') && level > max_json_depth)
+            throw std::length_error("JSON nested deeper than " + std::to_string(max_json_depth) +
+                                    " levels given to the locator");
         if (c == '{') {
             advance();
             skip_space();
             while (i_ < text_.size() && text_[i_] != '}') {
                 SourcePosition key_position = here();
                 std::string child = pointer + "/" + escape_pointer_token(string_token());
-                keys_.emplace(child, key_position);
+                if (!keys_.emplace(child, key_position).second && !duplicate_)
+                    duplicate_ = DuplicateKey{child, keys_[child], key_position};
                 skip_space();
                 advance();  // ':'
-                value(child);
+                value(child, level + 1);
                 skip_space();
                 if (i_ < text_.size() && text_[i_] == ',')
                     advance();
@@ -96,7 +105,7 @@ class Scanner {
             advance();
             skip_space();
             for (std::size_t index = 0; i_ < text_.size() && text_[i_] != ']'; ++index) {
-                value(pointer + "/" + std::to_string(index));
+                value(pointer + "/" + std::to_string(index), level + 1);
                 skip_space();
                 if (i_ < text_.size() && text_[i_] == ',')
                     advance();
@@ -115,6 +124,7 @@ class Scanner {
     const std::string& text_;
     std::map<std::string, SourcePosition>& values_;
     std::map<std::string, SourcePosition>& keys_;
+    std::optional<DuplicateKey>& duplicate_;
     std::size_t i_ = 0;
     int line_ = 1, column_ = 1;
 };
@@ -122,7 +132,7 @@ class Scanner {
 }  // namespace
 
 JsonLocator::JsonLocator(const std::string& text) {
-    Scanner(text, values_, keys_).run();
+    Scanner(text, values_, keys_, duplicate_).run();
 }
 
 std::optional<SourcePosition> JsonLocator::value(const std::string& pointer) const {

@@ -1,8 +1,13 @@
 #include "scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "output/atomic_file.hpp"
+#include "scene/input_json.hpp"
+#include "scene/placement_check.hpp"
+#include "scene/plain_name.hpp"
+#include "scene/point_estimate.hpp"
 #include "scene/scene_spec.hpp"
 #include "scene/scene_validator.hpp"
 
@@ -39,9 +44,17 @@ SetOverride parse_set_override(const std::string& argument) {
     } catch (const Json::exception& e) {
         throw InputError("bad --set '" + argument + "': '" + o.pointer + "' is not a JSON pointer");
     }
-    o.value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (o.value.is_discarded())
+    // Text that is not JSON is a string; JSON too deep or with a key twice
+    // is refused like a scene file's.
+    const std::optional<JsonFault> fault = read_input_json(text, o.value);
+    if (fault && fault->kind == JsonFault::Kind::syntax)
         o.value = text;
+    else if (fault)
+        throw InputError("bad --set " + o.pointer + ": expected a value without " +
+                         (fault->kind == JsonFault::Kind::too_deep
+                              ? "nesting deeper than " + std::to_string(max_json_depth) + " levels"
+                              : std::string("a key twice in one object")) +
+                         ", found " + fault->describe());
     return o;
 }
 
@@ -52,6 +65,13 @@ void apply_override_unchecked(Json& scene, const SetOverride& o);
 // Any pointer the JSON library cannot follow or create (an empty token in the
 // middle, "/a//b", say) is bad input like the others (found by fuzzing).
 void apply_override(Json& scene, const SetOverride& o) {
+    // A pointer makes one level of objects per token where the scene has
+    // none: bounded like any input's nesting (see input_json.hpp).
+    const auto levels = std::count(o.pointer.begin(), o.pointer.end(), '/');
+    if (levels > max_json_depth)
+        throw InputError("bad --set " + o.pointer.substr(0, 40) +
+                         "...: expected a pointer of at most " + std::to_string(max_json_depth) +
+                         " levels, found " + std::to_string(levels));
     try {
         apply_override_unchecked(scene, o);
     } catch (const Json::exception& e) {
@@ -229,9 +249,18 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
             absolute.push_back(fs::absolute(search_path[i]).lexically_normal().string());
         scene.resolved["plugin_paths"] = absolute;
     }
+    // The name makes the run folder runs/NAME: it must stay a plain name.
     if (!scene.resolved.contains("name"))
-        scene.resolved["name"] = fs::path(file).stem().string();
+        scene.resolved["name"] = plain_name_from(fs::path(file).stem().string(), "scene");
+    else if (!is_plain_name(scene.resolved["name"].get<std::string>()))
+        scene.source.fail("/name", std::string("expected a name of ") + plain_name_rule +
+                                       " (it names the run folder runs/NAME), found " +
+                                       describe_found(scene.resolved["name"]));
     check_consistency(scene.source, scene.resolved, scene.dimension);
+    // Before anything is allocated or written: a spacing a thousand times too
+    // small, or a block outside the domain, is bad input like a typo.
+    check_points_fit(scene.source, scene.resolved, scene.dimension);
+    scene.warnings = check_placement(scene.source, scene.resolved, scene.dimension);
     return scene;
 }
 

@@ -25,6 +25,9 @@ struct LoadedScene {
     int dimension = 3;
     std::filesystem::path directory;  // the scene file's folder
     std::unique_ptr<PluginRegistry> registry;
+    // What the loader found odd but possibly meant ("FILE:LINE:COL: /pointer:
+    // ..."): a run logs them, `swell validate` prints them.
+    std::vector<std::string> warnings;
 };
 
 // Throws InputError (SceneError where a place in the scene is known).

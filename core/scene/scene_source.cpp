@@ -2,28 +2,59 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/input_json.hpp"
+
 namespace swell {
 
+namespace {
+std::string place(const SourcePosition& p) {
+    return std::to_string(p.line) + ":" + std::to_string(p.column);
+}
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& file, const std::string& text) {
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        const SourcePosition p = JsonLocator::position_of(text, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
-        // syntax error while parsing object - ..."; keep the part after "syntax error".
-        if (auto at = what.find("syntax error"); at != std::string::npos)
-            what = what.substr(at);
-        throw SceneError(file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column) +
-                         ": not valid JSON: " + what);
-    } catch (const nlohmann::json::exception& e) {
-        // A number too large for a double ("1e999999") is out_of_range, not a
-        // parse error, and carries no position (found by fuzzing).
-        throw SceneError(file + ": not valid JSON: " + e.what());
+    nlohmann::json value;
+    const std::optional<JsonFault> fault = read_input_json(text, value);
+    if (!fault)
+        return value;
+    switch (fault->kind) {
+        case JsonFault::Kind::syntax:
+            if (!fault->offset)
+                throw SceneError(file + ": not valid JSON: " + fault->detail);
+            throw SceneError(file + ":" + place(JsonLocator::position_of(text, *fault->offset)) +
+                             ": not valid JSON: " + fault->detail);
+        case JsonFault::Kind::too_deep:
+            throw SceneError(file + ":" + place(JsonLocator::position_of(text, *fault->offset)) +
+                             ": expected objects and arrays nested at most " +
+                             std::to_string(max_json_depth) + " levels deep, found level " +
+                             std::to_string(max_json_depth + 1) + " here");
+        case JsonFault::Kind::duplicate_key:
+            break;
     }
+    // The text is valid JSON within the bound: the locator can find both places.
+    const JsonLocator locator(text);
+    const std::optional<DuplicateKey>& twice = locator.first_duplicate_key();
+    if (!twice)  // cannot happen: the parser and the locator read keys alike
+        throw SceneError(file + ": " + fault->describe());
+    std::string message = file;
+    message.append(":")
+        .append(place(twice->second))
+        .append(": ")
+        .append(twice->pointer)
+        .append(": expected each key once in an object, found ")
+        .append(nlohmann::json(fault->detail).dump())
+        .append(" again (first at ")
+        .append(place(twice->first))
+        .append(")");
+    throw SceneError(message);
 }
 
 void SceneSource::fail(const std::string& pointer, const std::string& message, bool at_key) const {
+    throw SceneError(describe(pointer, message, at_key));
+}
+
+std::string SceneSource::describe(const std::string& pointer, const std::string& message,
+                                  bool at_key) const {
     // Built with append rather than operator+ chains: GCC 12 at -O3 warns
     // falsely (-Wrestrict, GCC bug 105329) on long chains of string +.
     std::string text;
@@ -35,7 +66,7 @@ void SceneSource::fail(const std::string& pointer, const std::string& message, b
             text.append("--set ").append(set).append(": ").append(shown).append(": ").append(
                 message);
             text.append(" (scene ").append(file).append(")");
-            throw SceneError(text);
+            return text;
         }
     }
     auto position = at_key ? locator.key(pointer) : locator.value(pointer);
@@ -46,7 +77,7 @@ void SceneSource::fail(const std::string& pointer, const std::string& message, b
             .append(":")
             .append(std::to_string(position->column));
     text.append(": ").append(shown).append(": ").append(message);
-    throw SceneError(text);
+    return text;
 }
 
 std::string describe_found(const nlohmann::json& value) {

@@ -26,10 +26,16 @@ struct SceneSource {
     // Throws SceneError for the value (or, with at_key, the key) at `pointer`.
     [[noreturn]] void fail(const std::string& pointer, const std::string& message,
                            bool at_key = false) const;
+    // The same message without throwing it ("FILE:LINE:COL: /pointer: message"): for warnings.
+    std::string describe(const std::string& pointer, const std::string& message,
+                         bool at_key = false) const;
 };
 
-// Parses a JSON file's text; throws SceneError "FILE:LINE:COL: not valid
-// JSON: ..." with the place of a syntax error (scenes and sweep files alike).
+// Parses a JSON file's text (scenes and sweep files alike) with
+// read_input_json; throws SceneError "FILE:LINE:COL: not valid JSON: ..." at
+// a syntax error, at the level past max_json_depth, and for a key given twice
+// in one object ("FILE:LINE:COL: /pointer: expected each key once in an
+// object, found "key" again (first at LINE:COL)").
 nlohmann::json parse_json_text(const std::string& file, const std::string& text);
 
 // A short description of a JSON value for "found ..." in messages.

@@ -44,7 +44,9 @@ std::vector<ParameterSpec> make_scene_members() {
             .at_least(1)
             .at_most(scene_format_version)
             .describe("version of the scene language"),
-        string("name").optional().describe("name of the scene; defaults to the file's stem"),
+        string("name").optional().describe(
+            "name of the scene and of its run folder runs/NAME: letters, digits, '_' and '-'; "
+            "defaults to the file's stem (any other character made '_')"),
         string("description").default_value("").describe("what the scene shows"),
         integer("dimension")
             .at_least(2)

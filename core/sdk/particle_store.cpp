@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "scene/memory_budget.hpp"
+
 namespace swell {
 
 namespace {
@@ -161,7 +163,19 @@ void ParticleStore::set_vector_at(const std::string& name, std::size_t i,
         v.c[d][i] = value[d];
 }
 
+void ParticleStore::check_room_for(std::size_t n) const {
+    // The neighbours of a full lattice at h = spacing: the store does not
+    // know the scene's smoothing ratio (the scene loader's estimate does).
+    const double each =
+        bytes_per_point(columns_.size(), neighbours_within_support(dimension_, 1.0));
+    if (const auto shortfall =
+            memory_shortfall(static_cast<double>(size()) + static_cast<double>(n), each))
+        throw std::length_error("adding " + std::to_string(n) + " points to the " +
+                                std::to_string(size()) + " there are would make " + *shortfall);
+}
+
 std::size_t ParticleStore::add_points(std::size_t n, Kind kind) {
+    check_room_for(n);
     const std::size_t first = size();
     kind_.resize(first + n, kind);
     id_.resize(first + n);

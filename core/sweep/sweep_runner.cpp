@@ -6,6 +6,8 @@
 #include "loop/runner.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_log.hpp"
+#include "scene/input_json.hpp"
+#include "scene/plain_name.hpp"
 
 namespace swell {
 
@@ -18,7 +20,10 @@ Json folder_scene(const fs::path& folder) {
     const std::optional<std::string> text = read_whole_file(folder / run_folder::resolved_scene);
     if (!text)
         return Json();
-    return Json::parse(*text, nullptr, /*allow_exceptions=*/false);
+    Json scene;
+    if (read_input_json(*text, scene))  // not what a run writes: unlike any member's scene
+        return Json(Json::value_t::discarded);
+    return scene;
 }
 
 Json overrides_json(const SweepMember& m) {
@@ -32,7 +37,9 @@ Json overrides_json(const SweepMember& m) {
 
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     SweepResult result;
-    result.folder = options.out.empty() ? fs::path("runs") / spec.file.stem() : options.out;
+    result.folder = options.out.empty()
+                        ? fs::path("runs") / plain_name_from(spec.file.stem().string(), "sweep")
+                        : options.out;
 
     if (!spec.from.empty() && !fs::is_regular_file(spec.from))
         throw InputError(spec.file.string() + ": /from: cannot read the checkpoint " +
@@ -66,7 +73,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     if (ec)
         throw InputError("cannot create sweep folder " + result.folder.string() + ": " +
                          ec.message());
-    auto log = make_run_log("sweep", result.folder / "sweep_log.txt", "sweep: ", /*append=*/true);
+    auto log = make_run_log("sweep", result.folder / "sweep_log.txt", "sweep: ", /*append=*/true,
+                            options.quiet);
     log->info("sweep {} over {}: {} members into {}", spec.file.string(), spec.scene.string(),
               spec.members.size(), result.folder.string());
 

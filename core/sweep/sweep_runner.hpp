@@ -24,7 +24,7 @@ namespace swell {
 struct SweepOptions {
     std::filesystem::path out;  // the sweep folder; empty = runs/<sweep file's stem>
     bool strict = false;        // passed to each run
-    bool quiet = false;         // no progress lines
+    bool quiet = false;         // the console gets warnings and errors only
 };
 
 struct SweepResult {

@@ -1,10 +1,10 @@
 #include "sweep/sweep_spec.hpp"
 
-#include <cctype>
 #include <cstdio>
 #include <set>
 
 #include "output/atomic_file.hpp"
+#include "scene/plain_name.hpp"
 #include "scene/scene_source.hpp"
 
 namespace swell {
@@ -12,16 +12,6 @@ namespace swell {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A folder name that stays inside the sweep folder and means the same on any system.
-bool valid_name(const std::string& name) {
-    if (name.empty() || name == "." || name == "..")
-        return false;
-    for (const char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-            return false;
-    return true;
-}
 
 class SweepReader {
   public:
@@ -137,11 +127,10 @@ SweepSpec parse_sweep(const std::string& file, const std::string& text) {
             std::snprintf(fallback, sizeof fallback, "member_%03zu", k);
             member.name = fallback;
             if (m.contains("name")) {
-                if (!m["name"].is_string() || !valid_name(m["name"].get<std::string>()))
-                    source.fail(at + "/name",
-                                "expected a folder name of letters, digits, '_', '-' and '.', "
-                                "found " +
-                                    describe_found(m["name"]));
+                if (!m["name"].is_string() || !is_plain_name(m["name"].get<std::string>()))
+                    source.fail(at + "/name", std::string("expected a folder name of ") +
+                                                  plain_name_rule + ", found " +
+                                                  describe_found(m["name"]));
                 member.name = m["name"].get<std::string>();
             }
             member.overrides = common;

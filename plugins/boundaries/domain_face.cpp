@@ -1,6 +1,8 @@
 #include "domain_face.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace swell::plugins {
@@ -44,6 +46,13 @@ FacePatch::FacePatch(const DomainFace& face, const Eigen::Vector3d& min, const E
         if (t == face.axis)
             continue;
         const double n = (max[t] - min[t]) / spacing;
+        // Past 2^31 spacings along one side no run could hold a row, and
+        // llround would have no value to give.
+        if (!(n < 2147483648.0))
+            throw std::invalid_argument(std::string("the patch is ") + number(max[t] - min[t]) +
+                                        " long along " + axis_name(t) + ", " + number(n) +
+                                        " spacings (" + number(spacing) +
+                                        "): more points than a run can hold");
         count_[t] = std::llround(n);
         if (count_[t] < 1 || std::abs(n - static_cast<double>(count_[t])) > 1e-6)
             throw std::invalid_argument(std::string("the patch is ") + number(max[t] - min[t]) +
@@ -62,10 +71,26 @@ void FacePatch::check_on(const Domain& domain) const {
                                     "] and max[" + std::to_string(a) + "] on the face " +
                                     axis_name(a) + " = " + number(f) + ", found " +
                                     number(min_[a]) + " and " + number(max_[a]));
+    for (int t = 0; t < dimension_; ++t) {
+        if (t == a)
+            continue;
+        const double overlap = std::min(max_[t], domain.max[t]) - std::max(min_[t], domain.min[t]);
+        if (!(overlap > 0))
+            throw std::invalid_argument(
+                std::string("expected the rectangle to overlap the face along ") + axis_name(t) +
+                " (the domain runs from " + number(domain.min[t]) + " to " + number(domain.max[t]) +
+                "), found it from " + number(min_[t]) + " to " + number(max_[t]) +
+                ", beyond the face's edge");
+    }
 }
 
 std::size_t FacePatch::points_per_row() const {
     return static_cast<std::size_t>(count_[0] * count_[1] * count_[2]);
+}
+
+std::size_t FacePatch::points_in(int layers) const {
+    const double n = static_cast<double>(points_per_row()) * std::max(layers, 0);
+    return n >= 1.8e19 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(n);
 }
 
 std::vector<Eigen::Vector3d> FacePatch::row(const Domain& domain, double depth) const {

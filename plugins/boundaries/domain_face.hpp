@@ -33,16 +33,22 @@ struct DomainFace {
 // Points at cell centres of a rectangle on a face, `layers` rows deep outside
 // it: row k (0 = against the face) lies at depth (k + 1/2) spacing. The
 // rectangle is given by the box [min, max]; its extent along the normal must be
-// zero and lie on the face (checked: a box elsewhere is a mistake in the scene).
+// zero and lie on the face, and along the face it must overlap the domain
+// (checked: a box elsewhere is a mistake in the scene); it may reach past
+// the domain's edge along the face (a wall under an inflow layer).
 class FacePatch {
   public:
     FacePatch(const DomainFace& face, const Eigen::Vector3d& min, const Eigen::Vector3d& max,
               double spacing, int dimension);
-    // Throws std::invalid_argument when the rectangle is not on the face.
+    // Throws std::invalid_argument when the rectangle is not on the face or
+    // lies entirely beyond its edge.
     void check_on(const Domain& domain) const;
     // The cell centres of one row at `depth` outside the face.
     std::vector<Eigen::Vector3d> row(const Domain& domain, double depth) const;
     std::size_t points_per_row() const;
+    // The points of `layers` rows, saturated at the largest std::size_t: for
+    // ParticleStore::check_room_for before any row is made.
+    std::size_t points_in(int layers) const;
 
   private:
     DomainFace face_;

@@ -42,6 +42,7 @@ InflowBoundary::InflowBoundary(const Parameters& p, const PluginContext& context
 void InflowBoundary::setup(ParticleStore& particles, Domain& domain) {
     patch_->check_on(domain);
     declare_ghost_source(particles);
+    particles.check_room_for(patch_->points_in(layers_));
     for (int k = 0; k < layers_; ++k) {
         const std::size_t first = add_points(particles, patch_->row(domain, (k + 0.5) * spacing_),
                                              Kind::Ghost, velocity_, density_, mass_);

@@ -34,6 +34,7 @@ WallPatch::WallPatch(const Parameters& p, const PluginContext& context)
 
 void WallPatch::setup(ParticleStore& particles, Domain& domain) {
     patch_->check_on(domain);
+    particles.check_room_for(patch_->points_in(layers_));
     for (int k = 0; k < layers_; ++k)
         add_points(particles, patch_->row(domain, (k + 0.5) * spacing_), Kind::Wall, velocity_,
                    density_, mass_);

@@ -141,13 +141,13 @@ set_tests_properties(cli.schema_is_json_schema PROPERTIES ENVIRONMENT "SWELL_PLU
 # no field but position and runs no fluid phase; the hydrostatic tank loads the
 # kernel and eos libraries but not the boundary library.
 add_test(NAME cli.empty_scene_loads_nothing
-  COMMAND $<TARGET_FILE:swell> run empty_domain.json --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/empty
+  COMMAND $<TARGET_FILE:swell> run empty_domain.json --out ${CMAKE_CURRENT_BINARY_DIR}/runs/empty
   WORKING_DIRECTORY "${scenes}")
 set_tests_properties(cli.empty_scene_loads_nothing PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
   PASS_REGULAR_EXPRESSION "3D, 0 points: .*; fields: position\n.*phases per step: \\(none\\)\n"
   FAIL_REGULAR_EXPRESSION "plugin library")
 add_test(NAME cli.tank_loads_only_named_plugins
-  COMMAND $<TARGET_FILE:swell> run ${valid} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/tank)
+  COMMAND $<TARGET_FILE:swell> run ${valid} --out ${CMAKE_CURRENT_BINARY_DIR}/runs/tank)
 set_tests_properties(cli.tank_loads_only_named_plugins PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
   PASS_REGULAR_EXPRESSION "plugin library kernels 1.0.*plugin library eos 1.0"
   FAIL_REGULAR_EXPRESSION "boundaries.so")
@@ -206,6 +206,56 @@ swell_sweep_test(not_a_pointer "not_a_pointer.json:4:24: /members/1/set/time~1en
 swell_sweep_test(from_not_a_file_name "from_not_a_file_name.json:3:11: /from: expected the checkpoint file every member starts from, found 3$")
 swell_sweep_test(grid_value_not_a_list "grid_value_not_a_list.json:3:25: /grid/~1time~1end: expected a non-empty list of values, found 0.004$")
 swell_sweep_test(duplicate_name "duplicate_name.json:4:24: /members/1/name: expected each member's name once, found 'a' again$")
-swell_sweep_test(bad_name "bad_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_', '-' and '.', found the string \"../outside\"$")
+swell_sweep_test(bad_name "bad_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_' and '-', found the string \"../outside\"$")
 swell_sweep_test(member_scene_invalid "member_scene_invalid.json:4:15: /members/1 \\(member 'member_001'\\): --set /time/end: /time/end: expected a number in \\(0, inf\\), found the string \"soon\"")
 swell_sweep_test(not_json "not_json.json:3:45: not valid JSON: syntax error while parsing value")
+swell_sweep_test(dotted_name "dotted_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_' and '-', found the string \"v1.2\"$")
+swell_sweep_test(duplicate_key "duplicate_key.json:3:57: /members/0/set/~1time~1end: expected each key once in an object, found \"/time/end\" again \\(first at 3:37\\)$")
+swell_sweep_test(nested_too_deep "nested_too_deep.json:3:[0-9]+: expected objects and arrays nested at most 64 levels deep, found level 65 here$")
+swell_sweep_test(member_scene_too_large "member_scene_too_large.json:4:15: /members/1 \\(member 'huge'\\): --set /fluid/spacing: /fluid/spacing: expected a scene whose points fit in memory, found about 4.16e\\+12 points")
+
+# Per-command help (issue 18): every command's --help, and 'swell help COMMAND', print its usage and exit 0.
+foreach(command run sweep bench validate plugins schema docs help)
+  add_test(NAME cli.help.${command} COMMAND $<TARGET_FILE:swell> ${command} --help)
+  set_tests_properties(cli.help.${command} PROPERTIES
+    PASS_REGULAR_EXPRESSION "^usage: swell ${command}.*options:.*--help +this text")
+endforeach()
+add_test(NAME cli.help.as_a_command COMMAND $<TARGET_FILE:swell> help run)
+set_tests_properties(cli.help.as_a_command PROPERTIES
+  PASS_REGULAR_EXPRESSION "^usage: swell run SCENE .* swell run --resume DIR .*--quiet +print warnings and errors only")
+add_test(NAME cli.help.overview_points_to_commands COMMAND $<TARGET_FILE:swell> --help)
+set_tests_properties(cli.help.overview_points_to_commands PROPERTIES
+  PASS_REGULAR_EXPRESSION "'swell COMMAND --help' \\(or 'swell help COMMAND'\\)")
+swell_cli_test(help.unknown_command 2 "unknown command 'rnu'; commands: .*; did you mean 'run'\\?" -- help rnu)
+swell_cli_test(option_of_another_command 2 "'swell validate' takes no option '--steps'; its options: --set, --print, --help$"
+               -- validate ${valid} --steps 3)
+swell_cli_test(option_typo 2 "unknown option '--qiet' for 'swell run'; its options: .*; did you mean '--quiet'\\?$"
+               -- run ${valid} --qiet)
+swell_cli_test(flag_with_a_value 2 "--print takes no value, found '--print=yes'" -- validate ${valid} --print=yes)
+
+# --quiet: warnings and errors only (a wall reaching past a face warns), no info line.
+add_test(NAME cli.quiet_prints_warnings_only
+  COMMAND $<TARGET_FILE:swell> run ${valid} --set /walls/0/min=[0,-0.04] --set /time/end=0.002 --quiet
+          --out ${CMAKE_CURRENT_BINARY_DIR}/runs/quiet)
+set_tests_properties(cli.quiet_prints_warnings_only PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
+  PASS_REGULAR_EXPRESSION "warning: .*valid_small_2d.json:[0-9]+:[0-9]+: /walls/0: 40 of its 80 points lie outside the domain"
+  FAIL_REGULAR_EXPRESSION "info:")
+
+# Hostile --set values and pointers: nesting and duplicate keys refused like a file's.
+string(REPEAT "[" 70 open)
+string(REPEAT "]" 70 close)
+swell_cli_test(set_value_nested_too_deep 2 "bad --set /description: expected a value without nesting deeper than 64 levels, found nested deeper than 64 levels"
+               -- validate ${valid} "--set=/description=${open}${close}")
+swell_cli_test(set_value_duplicate_key 2 "bad --set /fluid/eos: expected a value without a key twice in one object, found the key \"c\" twice in one object"
+               -- validate ${valid} "--set=/fluid/eos={\"type\":\"tait\",\"c\":20,\"c\":30}")
+string(REPEAT "/a" 70 deep_pointer)
+swell_cli_test(set_pointer_too_deep 2 "expected a pointer of at most 64 levels, found 70$"
+               -- validate ${valid} --set ${deep_pointer}=1)
+
+# A refused scene writes nothing: no run folder, none outside runs/ for a
+# name that is a path, and an existing folder left as it was.
+add_test(NAME cli.refused_scene_writes_nothing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refused_writes_nothing.sh $<TARGET_FILE:swell>
+          ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/runs/refused)
+set_tests_properties(cli.refused_scene_writes_nothing PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "refused scenes write nothing: ok")

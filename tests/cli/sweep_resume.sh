@@ -61,7 +61,8 @@ grep -q '"status": "interrupted"' s/long/summary.json || fail "s/long/summary.js
 grep -q '"status": "interrupted"' s/sweep.json || fail "s/sweep.json does not list the interrupted member"
 before=$(stat -c %y s/short/summary.json s/short/series.csv)
 
-"$swell" sweep sweep.json --out s --quiet 2>s2.err || { cat s2.err; fail "the resumed sweep failed"; }
+# Without --quiet: the sweep's info lines (what it did with each member) are read here.
+"$swell" sweep sweep.json --out s 2>s2.err || { cat s2.err; fail "the resumed sweep failed"; }
 grep -q "member 'short' (1/3): finished before, skipped" s2.err || { cat s2.err; fail "the short member was not skipped"; }
 grep -q "member 'long' (2/3): resuming its run" s2.err || { cat s2.err; fail "the long member was not resumed"; }
 grep -q "member 'third' (3/3): running" s2.err || { cat s2.err; fail "the third member did not run"; }
@@ -72,7 +73,7 @@ for m in short long third; do
   done
 done
 
-"$swell" sweep sweep.json --out s --quiet 2>s3.err || { cat s3.err; fail "the third call failed"; }
+"$swell" sweep sweep.json --out s 2>s3.err || { cat s3.err; fail "the third call failed"; }
 grep -q "done: 0 ran, 0 resumed, 3 skipped, 0 failed" s3.err || { cat s3.err; fail "the third call did not skip every member"; }
 
 write_sweep changed.json 0.25

@@ -79,8 +79,16 @@ class ParticleStore {
     std::uint64_t next_id() const { return next_id_; }
 
     // Appends n points of one kind, every field at its initial value; returns
-    // the index of the first new point.
+    // the index of the first new point. Throws std::length_error, as
+    // check_room_for(n) does, when they would not fit in memory.
     std::size_t add_points(std::size_t n, Kind kind);
+    // Throws std::length_error, with the figures, when n more points (with
+    // the fields declared now and their neighbour lists) would take more than
+    // 80% of this machine's memory or more than 2^32 - 1 points in all. A
+    // plugin that builds many points before adding them (a layer over a face)
+    // calls it first, so that a scene asking for too many is refused before
+    // anything is allocated.
+    void check_room_for(std::size_t n) const;
     // Removes every point for which remove(i) is true, keeping the others in
     // their order. Returns how many were removed.
     std::size_t remove_if(const std::function<bool(std::size_t)>& remove);

@@ -1,0 +1,418 @@
+#include "cli/command_line.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "errors.hpp"
+#include "plugin/closest_match.hpp"
+
+namespace swell::cli {
+
+namespace {
+
+struct Option {
+    const char* name;   // "--out"
+    const char* value;  // "DIR"; nullptr for a flag
+    const char* help;
+};
+
+// Every option once; each command lists those it takes.
+const std::vector<Option>& options() {
+    static const std::vector<Option> all = {
+        {"--set", "/pointer=value",
+         "override a value of the scene (read as JSON, else as a string; repeatable), e.g. "
+         "--set /time/end=2.5"},
+        {"--out", "DIR",
+         "the folder to write into (default runs/<name>, the scene's or the sweep's)"},
+        {"--from", "CHECKPOINT",
+         "start from a checkpoint's state with this scene's models and end time"},
+        {"--resume", "DIR",
+         "continue the interrupted run in DIR from its newest rolling checkpoint"},
+        {"--strict", nullptr, "refuse a time step over the stability limits (else a warning)"},
+        {"--quiet", nullptr,
+         "print warnings and errors only: no progress and no info lines (log.txt keeps them)"},
+        {"--print", nullptr, "print the resolved scene, every default filled in"},
+        {"--json", nullptr, "print one JSON object instead of the table"},
+        {"--steps", "N", "steps to time (default 50)"},
+        {"--warmup", "N", "unmeasured steps before them (default 5)"},
+        {"--help", nullptr, "this text"},
+    };
+    return all;
+}
+
+struct Command {
+    const char* name;
+    const char* file;                // the positional argument, "SCENE"; nullptr: none
+    bool file_optional;              // plugins' TYPE|CATEGORY may be left out
+    const char* synopsis;            // after "swell NAME", one line per form
+    const char* summary;             // for the overview
+    const char* details;             // for the command's own help, after the summary
+    std::vector<std::string> takes;  // option names
+};
+
+const std::vector<Command>& commands() {
+    static const std::vector<Command> all = {
+        {"run",
+         "SCENE",
+         false,
+         "SCENE [--set /pointer=value ...] [--out DIR] [--from CHECKPOINT] [--strict] [--quiet]\n"
+         "--resume DIR [--strict] [--quiet]",
+         "run a scene; the run folder (default runs/<name>) gets the resolved\n"
+         "scene, log.txt, series.csv, summary.json, ParaView frames and\n"
+         "final.checkpoint",
+         "--from continues from a checkpoint's state with this scene's models and\n"
+         "end time (e.g. a sweep from one relaxed state). --resume DIR continues\n"
+         "the interrupted run in DIR from its newest rolling checkpoint with the\n"
+         "scene it saved (DIR/scene.resolved.json); its series files are cut back\n"
+         "to the checkpoint and appended to, so they end up as an uninterrupted\n"
+         "run's. A scene refused (exit code 2) writes nothing.\n"
+         "\n"
+         "SIGINT (Ctrl-C) or SIGTERM: the step in progress is finished, a rolling\n"
+         "checkpoint written, the series closed and summary.json marked\n"
+         "\"interrupted\"; exit code 3. A second signal kills at once.",
+         {"--set", "--out", "--from", "--resume", "--strict", "--quiet", "--help"}},
+        {"sweep",
+         "SWEEP",
+         false,
+         "SWEEP [--out DIR] [--strict] [--quiet]",
+         "run each member of a sweep file (a base scene and sets of --set\n"
+         "overrides, or a grid of values) in DIR/<member> (default\n"
+         "runs/<sweep name>); run again, it skips finished members and resumes\n"
+         "an interrupted one",
+         "Every member's scene is checked before the first runs. Exit code 1 if\n"
+         "a member failed, 3 if interrupted (run the same command again).",
+         {"--out", "--strict", "--quiet", "--help"}},
+        {"bench",
+         "SCENE",
+         false,
+         "SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--json]",
+         "time N steps (default 50, after 5 unmeasured) without output: points,\n"
+         "particle-steps and neighbour interactions per second, the share of\n"
+         "each phase",
+         "",
+         {"--steps", "--warmup", "--from", "--set", "--json", "--help"}},
+        {"validate",
+         "SCENE",
+         false,
+         "SCENE [--set /pointer=value ...] [--print]",
+         "check a scene without running it: everything a run checks before its\n"
+         "first step; --print writes the resolved scene",
+         "Warnings (things that may be meant, such as a wall reaching past a\n"
+         "face) go to stderr; the scene is valid when the exit code is 0.",
+         {"--set", "--print", "--help"}},
+        {"plugins",
+         "TYPE|CATEGORY",
+         true,
+         "[TYPE|CATEGORY]",
+         "list plugin types with their parameters, defaults, units and meaning",
+         "",
+         {"--help"}},
+        {"schema",
+         nullptr,
+         false,
+         "",
+         "print a JSON Schema of the scene language (for editors)",
+         "",
+         {"--help"}},
+        {"docs",
+         nullptr,
+         false,
+         "",
+         "print the scene-language reference (docs/scene-language.md)",
+         "",
+         {"--help"}},
+        {"help",
+         "COMMAND",
+         true,
+         "[COMMAND]",
+         "this overview, or a command's options",
+         "",
+         {"--help"}},
+    };
+    return all;
+}
+
+const Command* find_command(const std::string& name) {
+    for (const auto& c : commands())
+        if (name == c.name)
+            return &c;
+    return nullptr;
+}
+
+const Option& find_option(const std::string& name) {
+    for (const auto& o : options())
+        if (name == o.name)
+            return o;
+    throw std::logic_error("no option " + name);
+}
+
+std::vector<std::string> command_names() {
+    std::vector<std::string> names;
+    for (const auto& c : commands())
+        names.push_back(c.name);
+    return names;
+}
+
+[[noreturn]] void unknown_command(const std::string& name) {
+    std::string message =
+        "unknown command '" + name + "'; commands: " + join_names(command_names());
+    if (auto near = closest_match(name, command_names()))
+        message += "; did you mean '" + *near + "'?";
+    throw InputError(message);
+}
+
+// The synopsis lines of a command, each "swell NAME ...".
+std::string synopsis(const Command& c, const char* first_prefix, const char* next_prefix) {
+    std::string text;
+    std::string lines = c.synopsis;
+    std::size_t start = 0;
+    bool first = true;
+    while (true) {
+        const std::size_t end = lines.find('\n', start);
+        const std::string line = lines.substr(start, end - start);
+        text.append(first ? first_prefix : next_prefix).append("swell ").append(c.name);
+        if (!line.empty())
+            text.append(" ").append(line);
+        text.append("\n");
+        first = false;
+        if (end == std::string::npos)
+            break;
+        start = end + 1;
+    }
+    return text;
+}
+
+std::string indented(const std::string& text, const std::string& indent) {
+    std::string out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = text.find('\n', start);
+        const std::string line = text.substr(start, end - start);
+        if (!line.empty())
+            out.append(indent).append(line);
+        out.append("\n");
+        if (end == std::string::npos)
+            break;
+        start = end + 1;
+    }
+    return out;
+}
+
+// `left`, padded to `column`, then `words` folded to lines of at most
+// `width` characters, the later ones indented to `column`.
+std::string wrapped(std::string left, const std::string& words, std::size_t column,
+                    std::size_t width) {
+    if (left.size() + 2 > column)
+        left += "\n" + std::string(column, ' ');
+    else
+        left.resize(column, ' ');
+    std::string text = left;
+    std::size_t line_length = column, start = 0;
+    bool first_word = true;
+    while (start < words.size()) {
+        std::size_t end = words.find(' ', start);
+        if (end == std::string::npos)
+            end = words.size();
+        const std::string word = words.substr(start, end - start);
+        if (!first_word && line_length + 1 + word.size() > width) {
+            text += "\n" + std::string(column, ' ');
+            line_length = column;
+        } else if (!first_word) {
+            text += ' ';
+            ++line_length;
+        }
+        text += word;
+        line_length += word.size();
+        first_word = false;
+        start = end + 1;
+    }
+    return text + "\n";
+}
+
+// A whole number >= 0 given to `option`.
+long long count(const std::string& text, const char* option) {
+    std::size_t used = 0;
+    long long n = -1;
+    try {
+        n = std::stoll(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || n < 0)
+        throw InputError(std::string(option) + " expects a whole number >= 0, found '" + text +
+                         "'");
+    return n;
+}
+
+}  // namespace
+
+std::string overview() {
+    std::string text = "usage: swell COMMAND [ARGS]\n\ncommands:\n";
+    for (const auto& c : commands()) {
+        text += synopsis(c, "  ", "  ");
+        text += indented(c.summary, "        ");
+    }
+    text +=
+        "\n"
+        "options:\n"
+        "  --help       this text; 'swell COMMAND --help' (or 'swell help COMMAND'):\n"
+        "               that command's options\n"
+        "  --version    the version of swell and of its plugin ABI\n"
+        "\n"
+        "plugins are searched in the scene's \"plugin_paths\", then SWELL_PLUGIN_PATH\n"
+        "(colon-separated folders), then the installed plugin folder.\n"
+        "\n"
+        "SIGINT (Ctrl-C) or SIGTERM during run or sweep: the step in progress is\n"
+        "finished, a rolling checkpoint written, the series closed and summary.json\n"
+        "marked \"interrupted\"; exit code 3. A second signal kills at once.\n"
+        "\n"
+        "exit codes: 0 ok, 1 run failed, 2 bad input (scene, command line, plugin),\n"
+        "3 interrupted (resume with 'swell run --resume DIR' or the same 'swell sweep')\n";
+    return text;
+}
+
+std::string command_help(const std::string& name) {
+    const Command* c = find_command(name);
+    if (!c)
+        unknown_command(name);
+    std::string text = synopsis(*c, "usage: ", "       ");
+    text += "\n" + std::string(c->summary) + "\n";
+    if (*c->details)
+        text += "\n" + std::string(c->details) + "\n";
+    text += "\noptions:\n";
+    for (const auto& name_taken : c->takes) {
+        const Option& o = find_option(name_taken);
+        std::string left = std::string("  ") + o.name;
+        if (o.value)
+            left += std::string(" ") + o.value;
+        text += wrapped(left, o.help, 26, 80);
+    }
+    return text;
+}
+
+Arguments parse_command_line(int argc, char** argv) {
+    Arguments a;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty())
+        throw InputError("no command given; try 'swell --help'");
+    if (args[0] == "--help" || args[0] == "-h") {
+        a.help = true;
+        return a;
+    }
+    if (args[0] == "--version") {
+        a.version = true;
+        return a;
+    }
+    if (!args[0].empty() && args[0][0] == '-')
+        throw InputError("unknown option '" + args[0] + "' before the command; try 'swell --help'");
+    a.command = args[0];
+    const Command* command = find_command(a.command);
+    if (!command)
+        unknown_command(a.command);
+    // Help wins over everything else on the line, as in git.
+    for (std::size_t i = 1; i < args.size(); ++i)
+        if (args[i] == "--help" || args[i] == "-h") {
+            a.help = true;
+            a.help_for = a.command;
+            return a;
+        }
+
+    auto takes = [&](const std::string& option) {
+        return std::find(command->takes.begin(), command->takes.end(), option) !=
+               command->takes.end();
+    };
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {
+            if (!arg.empty() && arg[0] == '-')
+                throw InputError("unknown option '" + arg + "' for 'swell " + a.command +
+                                 "'; see 'swell " + a.command + " --help'");
+            std::string& file = a.command == "plugins" ? a.topic : a.scene;
+            if (!command->file || !file.empty())
+                throw InputError("unexpected argument '" + arg + "' for '" + a.command +
+                                 "'; see 'swell " + a.command + " --help'");
+            file = arg;
+            continue;
+        }
+        // --name VALUE or --name=VALUE
+        const std::size_t eq = arg.find('=');
+        const std::string name = arg.substr(0, eq);
+        std::vector<std::string> known;
+        for (const auto& o : options())
+            known.push_back(o.name);
+        if (a.command == "sweep" && (name == "--set" || name == "--from"))
+            throw InputError(
+                "'swell sweep' takes its overrides from the sweep file; --set and --from do not "
+                "go with it (the sweep's \"set\" and \"from\" do)");
+        if (std::find(known.begin(), known.end(), name) == known.end() || !takes(name)) {
+            std::string message = "unknown option '" + name + "' for 'swell " + a.command + "'";
+            if (std::find(known.begin(), known.end(), name) != known.end())
+                message = "'swell " + a.command + "' takes no option '" + name + "'";
+            message += "; its options: " + join_names(command->takes);
+            if (auto near = closest_match(name, command->takes))
+                message += "; did you mean '" + *near + "'?";
+            throw InputError(message);
+        }
+        const Option& option = find_option(name);
+        std::string value;
+        if (option.value) {
+            if (eq != std::string::npos) {
+                value = arg.substr(eq + 1);
+            } else {
+                if (i + 1 >= args.size())
+                    throw InputError(name + " needs a value (" + option.value + ")");
+                value = args[++i];
+            }
+        } else if (eq != std::string::npos) {
+            throw InputError(name + " takes no value, found '" + arg + "'");
+        }
+        if (name == "--set")
+            a.overrides.push_back(parse_set_override(value));
+        else if (name == "--out")
+            a.out = value;
+        else if (name == "--from")
+            a.from = value;
+        else if (name == "--resume")
+            a.resume = value;
+        else if (name == "--strict")
+            a.strict = true;
+        else if (name == "--quiet")
+            a.quiet = true;
+        else if (name == "--print")
+            a.print = true;
+        else if (name == "--json")
+            a.json = true;
+        else if (name == "--steps")
+            a.steps = count(value, "--steps");
+        else if (name == "--warmup")
+            a.warmup = count(value, "--warmup");
+    }
+
+    if (a.command == "help") {
+        a.help = true;
+        a.help_for = a.scene;
+        if (!a.help_for.empty() && !find_command(a.help_for))
+            unknown_command(a.help_for);
+        return a;
+    }
+    if (!a.resume.empty()) {
+        // The folder has the scene and the state; anything else would contradict them.
+        if (!a.scene.empty())
+            throw InputError(
+                "'swell run --resume DIR' takes the scene from DIR; found a "
+                "scene file '" +
+                a.scene + "' too");
+        if (!a.overrides.empty() || !a.from.empty() || !a.out.empty())
+            throw InputError(
+                "'swell run --resume DIR' takes the scene, the state and the "
+                "folder from DIR; --set, --from and --out do not go with it");
+        return a;
+    }
+    if (command->file && !command->file_optional && a.scene.empty())
+        throw InputError("'swell " + a.command + "' needs " +
+                         (a.command == "sweep" ? std::string("a sweep file") : "a scene file") +
+                         "; see 'swell " + a.command + " --help'");
+    return a;
+}
+
+}  // namespace swell::cli

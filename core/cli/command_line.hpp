@@ -1,0 +1,37 @@
+// The `swell` command line: what each command takes, parsed and described
+// from one table (command_line.cpp), so that `swell --help`, `swell COMMAND
+// --help` (or `swell help COMMAND`) and the parser cannot disagree, and an
+// option another command takes is refused by name instead of ignored.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene_loader.hpp"
+
+namespace swell::cli {
+
+struct Arguments {
+    std::string command;
+    std::string help_for;  // set (to the command, or "" for the overview) when help was asked
+    bool help = false;
+    bool version = false;
+    std::string scene;  // the command's file: a scene, a sweep
+    std::string topic;  // plugins TYPE|CATEGORY
+    std::string out, from, resume;
+    std::vector<SetOverride> overrides;
+    bool strict = false, quiet = false, print = false, json = false;
+    long long steps = 50, warmup = 5;
+};
+
+// Throws InputError (exit code 2) naming the argument, what was expected and
+// what the command takes.
+Arguments parse_command_line(int argc, char** argv);
+
+// `swell --help`: every command, one paragraph each.
+std::string overview();
+// `swell COMMAND --help`: its synopsis, what it does and each option. Throws
+// InputError for a command that does not exist.
+std::string command_help(const std::string& command);
+
+}  // namespace swell::cli

@@ -1,0 +1,196 @@
+#include "scene/placement_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "geometry/lattice_range.hpp"
+#include "geometry/tank.hpp"
+
+namespace swell {
+
+namespace {
+
+using Ranges = std::array<LatticeRange, 3>;
+
+Eigen::Vector3d vector_of(const nlohmann::json& array) {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < array.size() && i < 3; ++i)
+        v[static_cast<int>(i)] = array[i].get<double>();
+    return v;
+}
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+}
+
+std::string count(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f", value);
+    return text;
+}
+
+// Points and how many of them lie in a box, over one or more lattices (a
+// body's boxes; a tank's walls are outer less inner).
+struct Tally {
+    double points = 0, inside = 0;
+};
+
+class Placement {
+  public:
+    Placement(const SceneSource& source, const nlohmann::json& scene, int dimension)
+        : source_(source), scene_(scene), dimension_(dimension) {
+        min_ = vector_of(scene["domain"]["min"]);
+        max_ = vector_of(scene["domain"]["max"]);
+    }
+
+    std::vector<std::string> run() {
+        if (scene_.contains("fluid")) {
+            const nlohmann::json& fluid = scene_["fluid"];
+            spacing_ = fluid["spacing"].get<double>();
+            reach_ = 2.0 * fluid["smoothing_ratio"].get<double>() * spacing_;
+            for (std::size_t b = 0; b < fluid["blocks"].size(); ++b)
+                fluid_block(fluid["blocks"][b], "/fluid/blocks/" + std::to_string(b));
+            for (std::size_t w = 0; w < scene_["walls"].size(); ++w)
+                walls(box(scene_["walls"][w]), {}, "/walls/" + std::to_string(w), "wall block");
+            for (std::size_t t = 0; t < scene_["tanks"].size(); ++t)
+                tank(scene_["tanks"][t], "/tanks/" + std::to_string(t));
+            for (std::size_t b = 0; b < scene_["bodies"].size(); ++b)
+                body(scene_["bodies"][b], "/bodies/" + std::to_string(b));
+        }
+        const nlohmann::json& probes = scene_["probes"]["pressure"];
+        for (std::size_t k = 0; k < probes.size(); ++k)
+            probe(probes[k]["point"], "/probes/pressure/" + std::to_string(k) + "/point");
+        return warnings_;
+    }
+
+  private:
+    Ranges box(const nlohmann::json& b) const {
+        return box_lattice(vector_of(b["min"]), vector_of(b["max"]), spacing_, dimension_);
+    }
+    Tally tally(const Ranges& r, double grow = 0) const {
+        const Eigen::Vector3d g = Eigen::Vector3d::Constant(grow);
+        return {lattice_points(r), lattice_points_inside(r, min_ - g, max_ + g, dimension_)};
+    }
+
+    // "along x its points run from 1.005 to 1.995, the domain from 0 to 1":
+    // the first axis along which the lattice leaves the domain.
+    std::string span(const Ranges& r) const {
+        for (int d = 0; d < dimension_; ++d)
+            if (r[d].low() < min_[d] || r[d].high() > max_[d])
+                return std::string("along ") + "xyz"[d] + " its points run from " +
+                       number(r[d].low()) + " to " + number(r[d].high()) + ", the domain from " +
+                       number(min_[d]) + " to " + number(max_[d]);
+        return "";
+    }
+
+    void fluid_block(const nlohmann::json& b, const std::string& pointer) {
+        const Ranges r = box(b);
+        const Tally t = tally(r);
+        if (t.points == 0)
+            return;  // an empty block is refused when it is filled, with its own message
+        if (t.inside == 0)
+            source_.fail(pointer, "expected a block in the domain, found all its " +
+                                      count(t.points) + " points outside it: " + span(r));
+        if (t.inside == t.points)
+            return;
+        const std::string outside =
+            count(t.points - t.inside) + " of its " + count(t.points) + " points";
+        if (scene_["boundaries"].empty())
+            source_.fail(pointer,
+                         "expected the block's points in the domain (no boundary condition lets a "
+                         "point out, so one outside stops the run at its first step), found " +
+                             outside + " outside it: " + span(r));
+        warn(pointer, outside + " lie outside the domain (" + span(r) +
+                          "); unless a boundary condition lets them out, the run stops at its "
+                          "first step");
+    }
+
+    // A wall block or a tank's walls: the lattice `outer` less `inner`.
+    void walls(const Ranges& outer, const std::optional<Ranges>& inner, const std::string& pointer,
+               const char* what) {
+        Tally t = tally(outer), near = tally(outer, reach_);
+        if (inner) {
+            const Tally i = tally(*inner), i_near = tally(*inner, reach_);
+            t = {t.points - i.points, t.inside - i.inside};
+            near = {near.points - i_near.points, near.inside - i_near.inside};
+        }
+        if (t.points == 0)
+            return;
+        if (near.inside == 0)
+            source_.fail(pointer, std::string("expected a ") + what +
+                                      " within the kernel's reach (2h = " + number(reach_) +
+                                      ") of the domain, found all its " + count(t.points) +
+                                      " points farther out (" + span(outer) +
+                                      "): they could act on no point in it");
+        if (t.inside < t.points)
+            warn(pointer, count(t.points - t.inside) + " of its " + count(t.points) +
+                              " points lie outside the domain (" + span(outer) +
+                              "); they act on the fluid only within the kernel's reach: fine "
+                              "for a wall that reaches past a face on purpose");
+    }
+
+    void tank(const nlohmann::json& tank, const std::string& pointer) {
+        int layers = static_cast<int>(std::min(tank["layers"].get<double>(), 1e9));
+        if (layers == 0)  // as Simulation does, for a support of 2h
+            layers = static_cast<int>(std::ceil(reach_ / spacing_ - 1e-9));
+        const TankLattice t = tank_lattice(vector_of(tank["min"]), vector_of(tank["max"]), spacing_,
+                                           layers, tank["open_top"].get<bool>(), dimension_);
+        walls(t.outer, t.inner, pointer, "tank");
+    }
+
+    void body(const nlohmann::json& body, const std::string& pointer) {
+        Tally all;
+        std::string where;
+        for (const auto& b : body["boxes"]) {
+            const Ranges r = box(b);
+            const Tally t = tally(r);
+            all.points += t.points;
+            all.inside += t.inside;
+            if (where.empty() && t.inside < t.points)
+                where = span(r);
+        }
+        if (all.points == 0)
+            return;
+        if (all.inside == 0)
+            source_.fail(pointer, "expected a body in the domain, found all its " +
+                                      count(all.points) + " points outside it: " + where);
+        if (all.inside < all.points)
+            warn(pointer, count(all.points - all.inside) + " of its " + count(all.points) +
+                              " points lie outside the domain (" + where + ")");
+    }
+
+    void probe(const nlohmann::json& point, const std::string& pointer) {
+        const Eigen::Vector3d p = vector_of(point);
+        for (int d = 0; d < dimension_; ++d)
+            if (p[d] < min_[d] || p[d] > max_[d])
+                source_.fail(pointer, "expected a point in the domain (min " +
+                                          scene_["domain"]["min"].dump() + ", max " +
+                                          scene_["domain"]["max"].dump() + "), found " +
+                                          point.dump() + ", outside along " + "xyz"[d]);
+    }
+
+    void warn(const std::string& pointer, const std::string& message) {
+        warnings_.push_back(source_.describe(pointer, message));
+    }
+
+    const SceneSource& source_;
+    const nlohmann::json& scene_;
+    int dimension_;
+    Eigen::Vector3d min_, max_;
+    double spacing_ = 0, reach_ = 0;
+    std::vector<std::string> warnings_;
+};
+
+}  // namespace
+
+std::vector<std::string> check_placement(const SceneSource& source, const nlohmann::json& scene,
+                                         int dimension) {
+    return Placement(source, scene, dimension).run();
+}
+
+}  // namespace swell

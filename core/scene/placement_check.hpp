@@ -1,0 +1,32 @@
+// Every thing a scene places, checked against its domain before anything is
+// made: fluid blocks, wall blocks, tanks, bodies and pressure probes. (The
+// boundary conditions' rectangles are checked by the plugins, which know what
+// they mean: plugins/boundaries/domain_face.cpp.)
+//
+// What cannot be meant is refused (SceneError, exit 2):
+//  - a fluid block with no point in the domain, and one with points outside
+//    a domain that no boundary condition opens (the scene has none): the run
+//    would stop at its first step;
+//  - a wall block or a tank none of whose points is within the kernel's reach
+//    (2h) of the domain: it could act on nothing;
+//  - a body with no point in the domain (its boxes as given, before
+//    rotation_degrees turns them about their centre);
+//  - a pressure probe outside the domain.
+// What may be meant is a warning naming the place: a fluid block reaching
+// past the domain of a scene with boundary conditions (a free boundary lets
+// its points out), and walls, tanks and bodies reaching past a face.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene_source.hpp"
+
+namespace swell {
+
+// `scene` is resolved and consistent (no inverted box). Returns the
+// warnings, "FILE:LINE:COL: /pointer: ..." each.
+std::vector<std::string> check_placement(const SceneSource& source, const nlohmann::json& scene,
+                                         int dimension);
+
+}  // namespace swell

@@ -1,0 +1,144 @@
+// Every placed thing against the domain (scene/placement_check.hpp): refused
+// where it cannot be meant, a warning with its place where it may be.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "loop/simulation.hpp"
+#include "scene/scene_loader.hpp"
+#include "support/scene_files.hpp"
+
+namespace {
+
+const char* const small = "tests/scenes/valid_small_2d.json";
+
+std::string refusal_of(const std::string& file, const std::vector<std::string>& sets) {
+    try {
+        swell::LoadedScene scene = swell_test::load(file, sets);
+        swell::Simulation simulation(scene);
+    } catch (const swell::InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::vector<std::string> warnings_of(const std::string& file,
+                                     const std::vector<std::string>& sets) {
+    return swell_test::load(file, sets).warnings;
+}
+
+::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+    if (text.find(part) != std::string::npos)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "'" << text << "' lacks '" << part << "'";
+}
+
+}  // namespace
+
+TEST(PlacementCheck, TheShippedScenesGiveNoWarning) {
+    for (const char* folder : {"scenes", "tests/scenes"})
+        for (const auto& entry : std::filesystem::recursive_directory_iterator(
+                 SWELL_SOURCE_DIR "/" + std::string(folder))) {
+            if (entry.path().extension() != ".json" ||
+                entry.path().parent_path().filename() == "broken")
+                continue;
+            const auto file = std::filesystem::relative(entry.path(), SWELL_SOURCE_DIR).string();
+            SCOPED_TRACE(file);
+            EXPECT_EQ(warnings_of(file, {}), std::vector<std::string>{});
+        }
+}
+
+TEST(PlacementCheck, AFluidBlockOutsideTheDomainIsRefused) {
+    EXPECT_TRUE(contains(
+        refusal_of(small, {"/fluid/blocks/0/min=[0.5,0.1]", "/fluid/blocks/0/max=[0.7,0.2]"}),
+        "/fluid/blocks/0: expected a block in the domain, found all its 50 points "
+        "outside it: along x its points run from 0.51 to 0.69, the domain from 0 "
+        "to 0.4"));
+}
+
+TEST(PlacementCheck, AFluidBlockPartlyOutsideAClosedDomainIsRefused) {
+    EXPECT_TRUE(contains(
+        refusal_of(small, {"/fluid/blocks/0/max=[0.2,0.5]"}),
+        "/fluid/blocks/0: expected the block's points in the domain (no boundary condition lets a "
+        "point out, so one outside stops the run at its first step), found 40 of its 184 points "
+        "outside it: along y its points run from 0.05 to 0.49, the domain from 0 to 0.4"));
+}
+
+TEST(PlacementCheck, AFluidBlockPartlyOutsideAnOpenDomainIsAWarning) {
+    const auto w =
+        warnings_of(small, {"/fluid/blocks/0/max=[0.2,0.5]", "/boundaries=[{\"type\":\"free\"}]"});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_TRUE(contains(w[0], "/fluid/blocks/0: 40 of its 184 points lie outside the domain"));
+    EXPECT_TRUE(contains(w[0], "unless a boundary condition lets them out"));
+}
+
+TEST(PlacementCheck, AWallReachingPastAFaceIsAWarningAndOneOutOfReachIsRefused) {
+    const auto w = warnings_of(small, {"/walls/0/min=[0,-0.04]"});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_TRUE(contains(w[0], "valid_small_2d.json:"));
+    EXPECT_TRUE(contains(w[0],
+                         ":37:5: /walls/0: 40 of its 80 points lie outside the domain (along "
+                         "y its points run from -0.03 to 0.03, the domain from 0 to 0.4)"));
+    EXPECT_TRUE(contains(w[0], "fine for a wall that reaches past a face on purpose"));
+    // Just outside, within 2h: meant (a wall under a face). Far out: not.
+    EXPECT_EQ(refusal_of(small, {"/walls/0/min=[0,-0.04]", "/walls/0/max=[0.4,0]"}), "");
+    EXPECT_TRUE(contains(refusal_of(small, {"/walls/0/min=[0,-1]", "/walls/0/max=[0.4,-0.9]"}),
+                         "/walls/0: expected a wall block within the kernel's reach (2h = 0.04) of "
+                         "the domain, found all its 100 points farther out"));
+}
+
+TEST(PlacementCheck, TanksAreCheckedByTheirWalls) {
+    EXPECT_TRUE(
+        contains(refusal_of(small, {"/tanks=[{\"min\":[2,2],\"max\":[3,3]}]"}),
+                 "/tanks/0: expected a tank within the kernel's reach (2h = 0.04) of the domain"));
+    const auto w = warnings_of(small, {"/tanks=[{\"min\":[0,0],\"max\":[0.4,0.4]}]"});
+    ASSERT_EQ(w.size(), 1u);
+    // Its walls around the whole domain: every one of them outside, and meant.
+    EXPECT_TRUE(
+        contains(w[0], "--set /tanks: /tanks/0: 128 of its 128 points lie outside the domain"));
+}
+
+TEST(PlacementCheck, BodiesOutsideAreRefusedAndPartlyOutsideWarned) {
+    const std::string body =
+        "/bodies=[{\"boxes\":[{\"min\":[0.3,0.3],\"max\":[0.36,0.36]},{\"min\":[MIN],\"max\":["
+        "MAX]}],\"density\":500}]";
+    auto with = [&](const std::string& min, const std::string& max) {
+        std::string s = body;
+        s.replace(s.find("MIN"), 3, min);
+        s.replace(s.find("MAX"), 3, max);
+        return s;
+    };
+    EXPECT_TRUE(
+        contains(refusal_of(small, {"/bodies=[{\"boxes\":[{\"min\":[1,1],\"max\":[1.1,1.1]}],"
+                                    "\"density\":500}]"}),
+                 "/bodies/0: expected a body in the domain, found all its 25 points "
+                 "outside it"));
+    const auto w = warnings_of(small, {with("0.36,0.3", "0.46,0.36")});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_TRUE(contains(w[0],
+                         "/bodies/0: 9 of its 24 points lie outside the domain (along x its "
+                         "points run from 0.37 to 0.45"));
+}
+
+TEST(PlacementCheck, AProbeOutsideTheDomainIsRefused) {
+    EXPECT_TRUE(
+        contains(refusal_of(small, {"/probes/pressure=[{\"point\":[0.1,0.1]},{\"point\":[0.1,"
+                                    "0.45]}]"}),
+                 "/probes/pressure/1/point: expected a point in the domain (min [0,0], max "
+                 "[0.4,0.4]), found [0.1,0.45], outside along y"));
+}
+
+TEST(PlacementCheck, ABoundaryRectangleBeyondTheFacesEdgeIsRefused) {
+    EXPECT_TRUE(
+        contains(refusal_of("tests/scenes/channel_body_2d.json",
+                            {"/boundaries/0/min=[-0.4,0.3]", "/boundaries/0/max=[-0.4,0.5]"}),
+                 "/boundaries/0: boundary 'inflow' from"));
+    EXPECT_TRUE(
+        contains(refusal_of("tests/scenes/channel_body_2d.json",
+                            {"/boundaries/0/min=[-0.4,0.3]", "/boundaries/0/max=[-0.4,0.5]"}),
+                 "expected the rectangle to overlap the face along y (the domain runs from "
+                 "-0.2 to 0.2), found it from 0.3 to 0.5, beyond the face's edge"));
+}
