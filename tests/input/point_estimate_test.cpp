@@ -3,11 +3,15 @@
 // scene/memory_budget.hpp).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "errors.hpp"
+#include "geometry/lattice.hpp"
+#include "geometry/lattice_range.hpp"
+#include "geometry/tank.hpp"
 #include "loop/simulation.hpp"
 #include "scene/memory_budget.hpp"
 #include "scene/point_estimate.hpp"
@@ -123,4 +127,49 @@ TEST(MemoryBudget, BytesReadAsAPersonReadsThem) {
     EXPECT_EQ(swell::format_bytes(3.1e9), "3.1 GB");
     EXPECT_EQ(swell::format_bytes(2.8e17), "280 PB");
     EXPECT_EQ(swell::format_bytes(5e25), "5e+25 bytes");
+}
+
+// The counting the checks rely on agrees with the points fill_box and
+// tank_walls make, inside boxes that cut them anywhere.
+TEST(LatticeRange, CountsWhatFillBoxAndTankWallsPlace) {
+    std::uint32_t state = 12345;
+    auto uniform = [&](double lo, double hi) {
+        state = state * 1664525u + 1013904223u;
+        return lo + (hi - lo) * (state >> 8) / double(1u << 24);
+    };
+    for (int trial = 0; trial < 200; ++trial) {
+        const int dim = 2 + trial % 2;
+        const double dx = 0.01 * (1 + trial % 3);
+        Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero(),
+                        a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+        for (int d = 0; d < dim; ++d) {
+            min[d] = uniform(-0.1, 0.1);
+            max[d] = min[d] + uniform(0.0, 0.12);
+            a[d] = uniform(-0.15, 0.1);
+            b[d] = a[d] + uniform(0.0, 0.2);
+        }
+        auto inside = [&](const std::vector<Eigen::Vector3d>& points) {
+            double n = 0;
+            for (const auto& p : points) {
+                bool in = true;
+                for (int d = 0; d < dim; ++d)
+                    in = in && p[d] >= a[d] && p[d] <= b[d];
+                n += in;
+            }
+            return n;
+        };
+        const auto filled = swell::fill_box(min, max, dx, dim);
+        const auto ranges = swell::box_lattice(min, max, dx, dim);
+        ASSERT_EQ(swell::lattice_points(ranges), static_cast<double>(filled.size()));
+        ASSERT_EQ(swell::lattice_points_inside(ranges, a, b, dim), inside(filled));
+        const int layers = 1 + trial % 3;
+        const bool open_top = trial % 4 < 2;
+        const auto walls = swell::tank_walls(min, max, dx, layers, open_top, dim);
+        const auto tank = swell::tank_lattice(min, max, dx, layers, open_top, dim);
+        ASSERT_EQ(swell::lattice_points(tank.outer) - swell::lattice_points(tank.inner),
+                  static_cast<double>(walls.size()));
+        ASSERT_EQ(swell::lattice_points_inside(tank.outer, a, b, dim) -
+                      swell::lattice_points_inside(tank.inner, a, b, dim),
+                  inside(walls));
+    }
 }
