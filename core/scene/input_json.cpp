@@ -3,6 +3,8 @@
 #include <set>
 #include <vector>
 
+#include "scene/json_locator.hpp"
+
 namespace swell {
 
 namespace {
@@ -11,28 +13,65 @@ namespace {
 // nothing deeper is ever built.
 struct TooDeep {};
 
-// The byte offset of the bracket that opens level `level`, scanning brackets
-// outside strings (the callback that finds the level has no position).
-std::size_t offset_of_level(const std::string& text, int level) {
-    int depth = 0;
-    bool in_string = false;
+// Where the bracket that opens level `level` is: its byte offset and the
+// pointer of the value it opens, from one pass over the brackets, commas and
+// keys outside strings (the callback that finds the level has neither). The
+// text before it was accepted by the parser, so its tokens are valid.
+struct Place {
+    std::size_t offset = 0;
+    std::string pointer;
+};
+Place place_of_level(const std::string& text, int level) {
+    struct Open {
+        bool object = false;
+        std::string key;        // an object's current key
+        std::size_t index = 0;  // an array's current item
+    };
+    std::vector<Open> open;
+    bool in_string = false, expect_key = false, string_is_key = false;
+    std::size_t string_start = 0;
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (in_string) {
-            if (c == '\\')
+            if (c == '\\') {
                 ++i;
-            else if (c == '"')
+            } else if (c == '"') {
                 in_string = false;
+                if (string_is_key) {
+                    const std::string token = text.substr(string_start, i + 1 - string_start);
+                    try {
+                        open.back().key = nlohmann::json::parse(token).get<std::string>();
+                    } catch (const nlohmann::json::exception&) {
+                        open.back().key = token;
+                    }
+                }
+            }
         } else if (c == '"') {
             in_string = true;
+            string_is_key = expect_key;
+            expect_key = false;
+            string_start = i;
         } else if (c == '{' || c == '[') {
-            if (++depth == level)
-                return i;
+            if (static_cast<int>(open.size()) + 1 == level) {
+                Place place{i, ""};
+                for (const Open& o : open)
+                    place.pointer +=
+                        "/" + (o.object ? escape_pointer_token(o.key) : std::to_string(o.index));
+                return place;
+            }
+            open.push_back({c == '{', "", 0});
+            expect_key = c == '{';
         } else if (c == '}' || c == ']') {
-            --depth;
+            if (!open.empty())
+                open.pop_back();
+        } else if (c == ',' && !open.empty()) {
+            if (open.back().object)
+                expect_key = true;
+            else
+                ++open.back().index;
         }
     }
-    return text.size();
+    return {text.size(), ""};
 }
 
 }  // namespace
@@ -84,21 +123,22 @@ std::optional<JsonFault> read_input_json(const std::string& text, nlohmann::json
     try {
         value = nlohmann::json::parse(text, track);
     } catch (const TooDeep&) {
-        return JsonFault{JsonFault::Kind::too_deep, offset_of_level(text, max_json_depth + 1), ""};
+        const Place place = place_of_level(text, max_json_depth + 1);
+        return JsonFault{JsonFault::Kind::too_deep, place.offset, "", place.pointer};
     } catch (const nlohmann::json::parse_error& e) {
         std::string what = e.what();
         // nlohmann's text is "[json.exception.parse_error.101] parse error at line 3, column 5:
         // syntax error while parsing object - ..."; keep the part after "syntax error".
         if (auto at = what.find("syntax error"); at != std::string::npos)
             what = what.substr(at);
-        return JsonFault{JsonFault::Kind::syntax, e.byte > 0 ? e.byte - 1 : 0, what};
+        return JsonFault{JsonFault::Kind::syntax, e.byte > 0 ? e.byte - 1 : 0, what, ""};
     } catch (const nlohmann::json::exception& e) {
         // A number too large for a double ("1e999999") is out_of_range, not a
         // parse error, and carries no position (found by fuzzing).
-        return JsonFault{JsonFault::Kind::syntax, std::nullopt, e.what()};
+        return JsonFault{JsonFault::Kind::syntax, std::nullopt, e.what(), ""};
     }
     if (duplicate)
-        return JsonFault{JsonFault::Kind::duplicate_key, std::nullopt, *duplicate};
+        return JsonFault{JsonFault::Kind::duplicate_key, std::nullopt, *duplicate, ""};
     return std::nullopt;
 }
 

@@ -36,7 +36,8 @@ struct JsonFault {
     // the bound. None for a number out of range and for duplicate keys (the
     // locator finds both places of those).
     std::optional<std::size_t> offset;
-    std::string detail;  // the parser's words for a syntax error; the key for duplicate_key
+    std::string detail;   // the parser's words for a syntax error; the key for duplicate_key
+    std::string pointer;  // too_deep: the pointer of the value that opens the level past the bound
 
     // "syntax error while parsing ...", "nested deeper than 64 levels", "the key 'a' twice in one
     // object".

@@ -24,10 +24,13 @@ nlohmann::json parse_json_text(const std::string& file, const std::string& text)
             throw SceneError(file + ":" + place(JsonLocator::position_of(text, *fault->offset)) +
                              ": not valid JSON: " + fault->detail);
         case JsonFault::Kind::too_deep:
-            throw SceneError(file + ":" + place(JsonLocator::position_of(text, *fault->offset)) +
-                             ": expected objects and arrays nested at most " +
-                             std::to_string(max_json_depth) + " levels deep, found level " +
-                             std::to_string(max_json_depth + 1) + " here");
+            // The pointer is 64 tokens long: its start says where, the rest is depth.
+            throw SceneError(
+                file + ":" + place(JsonLocator::position_of(text, *fault->offset)) + ": " +
+                (fault->pointer.size() > 60 ? fault->pointer.substr(0, 57) + "..."
+                                            : fault->pointer) +
+                ": expected objects and arrays nested at most " + std::to_string(max_json_depth) +
+                " levels deep, found level " + std::to_string(max_json_depth + 1) + " here");
         case JsonFault::Kind::duplicate_key:
             break;
     }

@@ -211,7 +211,7 @@ swell_sweep_test(member_scene_invalid "member_scene_invalid.json:4:15: /members/
 swell_sweep_test(not_json "not_json.json:3:45: not valid JSON: syntax error while parsing value")
 swell_sweep_test(dotted_name "dotted_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_' and '-', found the string \"v1.2\"$")
 swell_sweep_test(duplicate_key "duplicate_key.json:3:57: /members/0/set/~1time~1end: expected each key once in an object, found \"/time/end\" again \\(first at 3:37\\)$")
-swell_sweep_test(nested_too_deep "nested_too_deep.json:3:[0-9]+: expected objects and arrays nested at most 64 levels deep, found level 65 here$")
+swell_sweep_test(nested_too_deep "nested_too_deep.json:3:100: /members/0/set/~1description(/0)+/?\\.\\.\\.: expected objects and arrays nested at most 64 levels deep, found level 65 here$")
 swell_sweep_test(member_scene_too_large "member_scene_too_large.json:4:15: /members/1 \\(member 'huge'\\): --set /fluid/spacing: /fluid/spacing: expected a scene whose points fit in memory, found about 4.16e\\+12 points")
 
 # Per-command help (issue 18): every command's --help, and 'swell help COMMAND', print its usage and exit 0.

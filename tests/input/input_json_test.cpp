@@ -64,6 +64,19 @@ TEST(InputJson, SixtyFourLevelsAreReadAndSixtyFiveAreNot) {
     EXPECT_EQ(mixed->kind, swell::JsonFault::Kind::too_deep);
 }
 
+TEST(InputJson, TheLevelPastTheBoundIsNamedByItsPointer) {
+    nlohmann::json value;
+    const std::string text = R"({"x": [1, {"y/z\"": [2, "[{", )" + arrays(70) + "]}]}";
+    const auto fault = swell::read_input_json(text, value);
+    ASSERT_TRUE(fault);
+    EXPECT_EQ(fault->kind, swell::JsonFault::Kind::too_deep);
+    std::string expected = "/x/1/y~1z\"/2";
+    for (int k = 4; k < swell::max_json_depth; ++k)
+        expected += "/0";
+    EXPECT_EQ(fault->pointer, expected);
+    EXPECT_EQ(text.substr(*fault->offset, 3), "[[[");
+}
+
 TEST(InputJson, BracketsInsideStringsAreNotLevels) {
     nlohmann::json value;
     const std::string text = "{\"a\": \"" + std::string(200, '[') + "\\\"{{{\"}";
@@ -77,16 +90,17 @@ TEST(InputJson, AHundredThousandLevelsAreRefusedEverywhere) {
     EXPECT_EQ(swell::read_input_json(deep, value)->kind, swell::JsonFault::Kind::too_deep);
     EXPECT_EQ(swell::read_input_json(deep_arrays, value)->kind, swell::JsonFault::Kind::too_deep);
     EXPECT_EQ(refusal([&] { swell::load_scene_text("deep.json", deep); }),
-              "deep.json:1:321: expected objects and arrays nested at most 64 levels deep, found "
-              "level 65 here");
+              "deep.json:1:321: /a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/...: "
+              "expected objects and arrays nested at most 64 levels deep, found level 65 here");
     // A scene whose one value is deep, on the second line.
-    EXPECT_NE(refusal([&] {
-                  swell::load_scene_text("s.json", scene(",\n\"x\": " + deep_arrays));
-              }).find("s.json:6:69: expected objects and arrays nested at most 64 levels deep"),
-              std::string::npos);
-    EXPECT_NE(refusal([&] {
-                  swell::parse_sweep("sweep.json", deep);
-              }).find("sweep.json:1:321: expected objects and arrays nested"),
+    EXPECT_NE(
+        refusal([&] { swell::load_scene_text("s.json", scene(",\n\"x\": " + deep_arrays)); })
+            .find("s.json:6:69: /x/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/0/...: "
+                  "expected objects and arrays nested at most 64 levels deep"),
+        std::string::npos);
+    EXPECT_NE(refusal([&] { swell::parse_sweep("sweep.json", deep); })
+                  .find("sweep.json:1:321: /a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/a/"
+                        "a/a/...: expected objects and arrays nested"),
               std::string::npos);
     EXPECT_NE(refusal([&] { swell::parse_set_override("/description=" + deep_arrays); })
                   .find("bad --set /description: expected a value without nesting deeper than 64 "
