@@ -37,6 +37,13 @@ std::unique_ptr<Interface> create_at(LoadedScene& scene, const std::string& poin
     }
 }
 
+// 0.6, not 0.6000000000000001: for messages about lengths.
+std::string short_number(double value) {
+    std::ostringstream text;
+    text << std::setprecision(6) << value;
+    return text.str();
+}
+
 Eigen::Vector3d to_vector(const Json& array) {
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < array.size() && i < 3; ++i)
@@ -127,9 +134,23 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
             create_at<BoundaryCondition>(scene, pointer, context, boundary_origins_.back()));
         BoundaryCondition& condition = *boundaries_.back();
         const CallSite setup = CallSite::setup("set-up", &scene.source);
+        const std::array<bool, 3> periodic_before = domain_.periodic;
         call_plugin(boundary_origins_.back(), setup, [&] { condition.setup(particles_, domain_); });
         domain_open_ = domain_open_ || call_plugin(boundary_origins_.back(), setup,
                                                    [&] { return condition.opens_domain(); });
+        // A periodic axis too short for the support would stop the first
+        // step's neighbour search: bad input, refused at the condition that
+        // made the axis periodic.
+        for (int d = 0; fluid_ && d < dim; ++d)
+            if (domain_.periodic[d] && !periodic_before[d] &&
+                !period_holds_three_radii(domain_.length(d), fluid_->table.radius()))
+                scene.source.fail(pointer, std::string("expected the periodic axis ") + "xyz"[d] +
+                                               " at least 3 support radii long (" +
+                                               short_number(3 * fluid_->table.radius()) +
+                                               "), found the domain " +
+                                               short_number(domain_.length(d)) +
+                                               " long along it: enlarge the domain or make "
+                                               "/fluid/spacing smaller");
     }
     // The phases this scene runs, in the order of Simulation::step(); the others return at once.
     const bool bc = !boundaries_.empty();

@@ -14,11 +14,18 @@
 
 namespace swell {
 
-namespace {
-// Cells per radius along x: finer cells cut the rows closer to the sphere;
-// past 4 the longer cell table and the shorter runs cost more than they save.
-constexpr int x_cells_per_radius = 4;
-}  // namespace
+// x_cells_per_radius (cell_list.hpp): finer cells cut the rows closer to the
+// sphere; past 4 the longer cell table and the shorter runs cost more than
+// they save.
+
+double cells_over(const Eigen::Vector3d& extent, int dimension, double radius) {
+    double cells = 1;
+    for (int d = 0; d < dimension; ++d) {
+        const double edge = radius / (d == 0 ? x_cells_per_radius : 1);
+        cells *= std::max(1.0, std::floor(extent[d] / edge) + 1);
+    }
+    return cells;
+}
 
 void CellList::build(const ParticleStore& particles, const Domain& domain, double radius) {
     dimension_ = particles.dimension();
@@ -37,12 +44,10 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
             lo = domain.min[d];
             hi = domain.max[d];
             period_[d] = hi - lo;
-            // The slack accepts a period written as exactly 3 radii in decimals
-            // (0.6 / 0.2 = 2.9999999999999996); the cell edge is then short of
-            // the radius by at most 1e-9 of it, which no lattice can exploit.
-            const int radii = static_cast<int>(std::floor(period_[d] / radius + 1e-9));
-            // With fewer than 3 radii a neighbour would be found through two images.
-            if (radii < 3)
+            // A period written as exactly 3 radii in decimals is accepted; the
+            // cell edge is then short of the radius by at most 1e-9 of it,
+            // which no lattice can exploit.
+            if (!period_holds_three_radii(period_[d], radius))
                 throw std::runtime_error(
                     "periodic axis " + std::to_string(d) + " is " +
                     nlohmann::json(period_[d]).dump() + " long, less than 3 support radii (" +
@@ -69,7 +74,7 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
         inverse_edge_[d] = 1.0 / edge_[d];
     }
     const std::size_t total = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
-    if (total > std::numeric_limits<std::uint32_t>::max() / 2)
+    if (static_cast<double>(total) > max_cells)
         throw std::runtime_error(
             "too many cells for the neighbour search: the points spread over " +
             std::to_string(total) + " cells (is a point far outside the domain?)");

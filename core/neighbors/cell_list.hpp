@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "swell/domain.hpp"
 #include "swell/particle_store.hpp"
 
@@ -52,6 +54,25 @@ struct MinimumImageOf {
     }
 };
 using MinimumImage = MinimumImageOf<double>;
+
+// Cells per support radius along x (a quarter radius each); one along y and z.
+inline constexpr int x_cells_per_radius = 4;
+// The most cells a build may make (their numbers and offsets are 32-bit).
+inline constexpr double max_cells = 2147483647.0;
+
+// Whether a periodic axis of length `period` holds 3 support radii: with
+// fewer, a neighbour would be found through two images. build() refuses such
+// an axis; the simulation's set-up refuses the scene first, as bad input.
+inline bool period_holds_three_radii(double period, double radius) {
+    // The slack accepts a period written as exactly 3 radii in decimals
+    // (0.6 / 0.2 = 2.9999999999999996).
+    return std::floor(period / radius + 1e-9) >= 3;
+}
+
+// The cells a build makes for points spread over `extent` (each axis's
+// length), in doubles: the scene's memory estimate counts them before any
+// exist (4 bytes each, the cell table).
+double cells_over(const Eigen::Vector3d& extent, int dimension, double radius);
 
 class CellList {
   public:

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "neighbors/cell_list.hpp"
 #include "output/atomic_file.hpp"
 
 namespace swell {
@@ -73,18 +74,26 @@ std::string format_bytes(double bytes) {
     return figure(bytes, unit == 0 ? "%.0f " : "%.3g ") + units[unit];
 }
 
-std::optional<std::string> memory_shortfall(double points, double bytes_each) {
+std::optional<std::string> memory_shortfall(double points, double bytes_each, double cells) {
     const double memory = machine_memory_bytes();
     const double budget = memory_share * memory;
-    const double bytes = points * bytes_each;
+    const double bytes = points * bytes_each + cells * bytes_per_cell;
     const bool too_many = !(points <= max_run_points);  // NaN too
-    if (!too_many && bytes <= budget)
+    const bool too_many_cells = !(cells <= max_cells);
+    if (!too_many && !too_many_cells && bytes <= budget)
         return std::nullopt;
     std::string why = "about " + figure(points, "%.3g") + " points at about " +
-                      figure(bytes_each, "%.0f") + " bytes a point, about " + format_bytes(bytes);
+                      figure(bytes_each, "%.0f") + " bytes a point";
+    if (cells > 0)
+        why += " and about " + figure(cells, "%.3g") + " cells of the neighbour search at " +
+               figure(bytes_per_cell, "%.0f") + " bytes a cell";
+    why += ", about " + format_bytes(bytes);
     if (too_many && bytes <= budget)
         return why + ", more than the " + figure(max_run_points, "%.0f") +
                " points a run can number (32-bit neighbour indices)";
+    if (too_many_cells && bytes <= budget)
+        return why + ", more than the " + figure(max_cells, "%.0f") +
+               " cells the neighbour search can number (the domain is too large for the spacing)";
     return why + "; this machine's memory is " + format_bytes(memory) +
            ", of which a run may take " + figure(100 * memory_share, "%.0f") + "% (" +
            format_bytes(budget) + ")";

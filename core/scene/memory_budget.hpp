@@ -19,6 +19,8 @@ inline constexpr double memory_share = 0.8;
 
 // The most points a run can have: the neighbour list numbers them in 32 bits.
 inline constexpr double max_run_points = 4294967295.0;
+// Bytes of one cell of the neighbour search's table (its first point's place).
+inline constexpr double bytes_per_cell = 4;
 
 // The memory this process can have: the physical memory, or its control
 // group's limit where that is lower (a container's). Read once.
@@ -38,9 +40,10 @@ double bytes_per_point(std::size_t columns, double neighbours);
 // "3.1 GB", "280 PB": bytes as a person reads them (powers of 1000).
 std::string format_bytes(double bytes);
 
-// Nothing when `points` at `bytes_each` fit the budget; else why not, e.g.
-// "about 1.2e+12 points at about 310 bytes a point, about 372 TB; this
-// machine's memory is 23.4 GB, of which a run may take 80% (18.7 GB)".
-std::optional<std::string> memory_shortfall(double points, double bytes_each);
+// Nothing when `points` at `bytes_each`, with `cells` of the neighbour
+// search's table (4 bytes each), fit the budget; else why not, e.g. "about
+// 1.2e+12 points at about 310 bytes a point, about 372 TB; this machine's
+// memory is 23.4 GB, of which a run may take 80% (18.7 GB)".
+std::optional<std::string> memory_shortfall(double points, double bytes_each, double cells = 0);
 
 }  // namespace swell

@@ -7,6 +7,7 @@
 
 #include "geometry/lattice_range.hpp"
 #include "geometry/tank.hpp"
+#include "neighbors/cell_list.hpp"
 #include "scene/memory_budget.hpp"
 
 namespace swell {
@@ -46,6 +47,8 @@ PointEstimate estimate_points(const nlohmann::json& scene, int dimension) {
         e.columns += 1;
     e.neighbours = neighbours_within_support(dimension, ratio);
     e.bytes_per_point = bytes_per_point(e.columns, e.neighbours);
+    e.cells = cells_over(vector_of(scene["domain"]["max"]) - vector_of(scene["domain"]["min"]),
+                         dimension, 2.0 * ratio * spacing);
 
     auto add = [&](std::string pointer, double points) {
         e.placed.push_back({std::move(pointer), points});
@@ -80,18 +83,24 @@ PointEstimate estimate_points(const nlohmann::json& scene, int dimension) {
 
 void check_points_fit(const SceneSource& source, const nlohmann::json& scene, int dimension) {
     const PointEstimate e = estimate_points(scene, dimension);
-    const std::optional<std::string> shortfall = memory_shortfall(e.points, e.bytes_per_point);
-    if (!shortfall || e.placed.empty())
+    const std::optional<std::string> shortfall =
+        memory_shortfall(e.points, e.bytes_per_point, e.cells);
+    if (!shortfall)
         return;
-    const PlacedPoints* largest = &e.placed.front();  // not empty: something is too large
+    std::string most;
+    const PlacedPoints* largest = nullptr;
     for (const auto& p : e.placed)
-        if (!(p.points <= largest->points))
+        if (p.points > 0 && (!largest || !(p.points <= largest->points)))
             largest = &p;
-    char count[32];
-    std::snprintf(count, sizeof count, "%.3g", largest->points);
-    source.fail("/fluid/spacing", "expected a scene whose points fit in memory, found " +
-                                      *shortfall + "; the most at " + largest->pointer +
-                                      " (about " + count + ")");
+    if (e.cells * bytes_per_cell > e.points * e.bytes_per_point) {
+        most = "; most of it the cells over the domain (the spacing is small for its size)";
+    } else if (largest) {
+        char count[32];
+        std::snprintf(count, sizeof count, "%.3g", largest->points);
+        most = "; the most at " + largest->pointer + " (about " + count + ")";
+    }
+    source.fail("/fluid/spacing",
+                "expected a scene whose points fit in memory, found " + *shortfall + most);
 }
 
 }  // namespace swell

@@ -28,6 +28,8 @@ struct PointEstimate {
     std::size_t columns = 0;  // of the particle store, as the run declares them
     double neighbours = 0;    // per point, within the support
     double bytes_per_point = 0;
+    // The neighbour search's cells over the domain (its points spread over it).
+    double cells = 0;
 };
 
 // `scene` is resolved (every default filled in) and consistent (boxes not inverted).

@@ -142,3 +142,12 @@ TEST(PlacementCheck, ABoundaryRectangleBeyondTheFacesEdgeIsRefused) {
                  "expected the rectangle to overlap the face along y (the domain runs from "
                  "-0.2 to 0.2), found it from 0.3 to 0.5, beyond the face's edge"));
 }
+
+TEST(PlacementCheck, APeriodicAxisShorterThanThreeSupportRadiiIsRefused) {
+    EXPECT_TRUE(contains(
+        refusal_of(small, {"/fluid/spacing=0.1", "/walls=[]", "/fluid/blocks/0/min=[0,0.1]",
+                           "/fluid/blocks/0/max=[0.4,0.2]",
+                           "/boundaries=[{\"type\":\"periodic\",\"x\":true}]"}),
+        "--set /boundaries: /boundaries/0: expected the periodic axis x at least 3 support radii "
+        "long (0.6), found the domain 0.4 long along it"));
+}

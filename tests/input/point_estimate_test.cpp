@@ -62,7 +62,8 @@ TEST(PointEstimate, ASpacingTooSmallIsRefusedWithTheFigures) {
     // test must not allocate them where the budget is larger.
     EXPECT_NE(
         why.find("--set /fluid/spacing: /fluid/spacing: expected a scene whose points fit in "
-                 "memory, found about 4.16e+12 points at about 356 bytes a point, about 1.48 PB"),
+                 "memory, found about 4.16e+12 points at about 356 bytes a point and about 1.6e+13 "
+                 "cells of the neighbour search at 4 bytes a cell, about 1.54 PB"),
         std::string::npos)
         << why;
     EXPECT_NE(why.find("this machine's memory is"), std::string::npos) << why;
@@ -172,4 +173,15 @@ TEST(LatticeRange, CountsWhatFillBoxAndTankWallsPlace) {
                       swell::lattice_points_inside(tank.inner, a, b, dim),
                   inside(walls));
     }
+}
+
+TEST(PointEstimate, TheNeighbourSearchsCellsOverTheDomainAreCounted) {
+    // A few points in a corner of a domain ten thousand spacings wide: the
+    // cell table, not the points, would take the memory.
+    const std::string why = refusal_of(
+        "scenes/hydrostatic/hydrostatic_3d.json",
+        {"/fluid/spacing=0.00001", "/fluid/blocks/0/max=[0.0001,0.0001,0.0001]", "/tanks=[]"});
+    EXPECT_NE(why.find("cells of the neighbour search at 4 bytes a cell"), std::string::npos)
+        << why;
+    EXPECT_NE(why.find("most of it the cells over the domain"), std::string::npos) << why;
 }
