@@ -77,7 +77,9 @@ std::string format_bytes(double bytes) {
 std::optional<std::string> memory_shortfall(double points, double bytes_each, double cells) {
     const double memory = machine_memory_bytes();
     const double budget = memory_share * memory;
-    const double bytes = points * bytes_each + cells * bytes_per_cell;
+    // No points take no bytes, even at an infinite size each (0 x inf is NaN).
+    const double bytes =
+        (points > 0 ? points * bytes_each : 0.0) + (cells > 0 ? cells * bytes_per_cell : 0.0);
     const bool too_many = !(points <= max_run_points);  // NaN too
     const bool too_many_cells = !(cells <= max_cells);
     if (!too_many && !too_many_cells && bytes <= budget)

@@ -45,8 +45,7 @@ PointEstimate estimate_points(const nlohmann::json& scene, int dimension) {
         e.columns += 1 + 2 * d;
     if (!scene["boundaries"].empty())
         e.columns += 1;
-    e.neighbours = neighbours_within_support(dimension, ratio);
-    e.bytes_per_point = bytes_per_point(e.columns, e.neighbours);
+
     e.cells = cells_over(vector_of(scene["domain"]["max"]) - vector_of(scene["domain"]["min"]),
                          dimension, 2.0 * ratio * spacing);
 
@@ -78,6 +77,10 @@ PointEstimate estimate_points(const nlohmann::json& scene, int dimension) {
             points += box_points(box, spacing, dimension);
         add("/bodies/" + std::to_string(b), points);
     }
+    // A point has no more neighbours than there are points (a large
+    // smoothing ratio in a small scene).
+    e.neighbours = std::min(neighbours_within_support(dimension, ratio), e.points);
+    e.bytes_per_point = bytes_per_point(e.columns, e.neighbours);
     return e;
 }
 
