@@ -235,7 +235,7 @@ swell_cli_test(flag_with_a_value 2 "--print takes no value, found '--print=yes'"
 
 # --quiet: warnings and errors only (a wall reaching past a face warns), no info line.
 add_test(NAME cli.quiet_prints_warnings_only
-  COMMAND $<TARGET_FILE:swell> run ${valid} --set /walls/0/min=[0,-0.04] --set /time/end=0.002 --quiet
+  COMMAND $<TARGET_FILE:swell> run ${valid} --set /walls/0/min=[0,-0.04] --set /time/end=0.0004 --quiet
           --out ${CMAKE_CURRENT_BINARY_DIR}/runs/quiet)
 set_tests_properties(cli.quiet_prints_warnings_only PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
   PASS_REGULAR_EXPRESSION "warning: .*valid_small_2d.json:[0-9]+:[0-9]+: /walls/0: 40 of its 80 points lie outside the domain"
