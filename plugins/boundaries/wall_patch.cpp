@@ -38,6 +38,7 @@ WallPatch::WallPatch(const Parameters& p, const PluginContext& context)
 void WallPatch::setup(ParticleStore& particles, Domain& domain) {
     patch_->check_on(domain);
     domain.walls.push_back(patch_->solid(domain, layers_ * spacing_, name_));
+    particles.check_room_for(patch_->points_in(layers_));
     for (int k = 0; k < layers_; ++k)
         add_points(particles, patch_->row(domain, (k + 0.5) * spacing_), Kind::Wall, velocity_,
                    density_, mass_);
