@@ -27,6 +27,7 @@ add_library(swell_core SHARED
   fluid/kernel_table.cpp
   fluid/fluid_rates.cpp
   fluid/leapfrog.cpp
+  fluid/equation_of_state_table.cpp
   walls/wall_crossings.cpp
   walls/extrapolated_wall_pressure.cpp
   walls/wall_contact.cpp

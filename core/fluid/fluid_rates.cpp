@@ -53,24 +53,26 @@ struct ForceArrays {
 template <class Real>
 struct ContinuityArrays {
     const Real *x[3], *u[3], *m_over_rho;
-    const Real *rho = nullptr, *fluid = nullptr;
+    const Real *rho = nullptr, *fluid = nullptr, *k = nullptr;  // k: Fourtakas's rho / c^2
 };
 
-// Density diffusion's constants in the precision of the sums: 2 delta h c0,
-// and rho0 g / c0^2 for Fourtakas's hydrostatic part (0 for Molteni's).
+// Density diffusion in the continuity loop: none, or one of the two forms
+// (a template argument: a scene pays in the loop only for what it names).
+enum class Diffusion { none, molteni, fourtakas };
+
+// Its constants in the precision of the sums: 2 delta h c0, and g for
+// Fourtakas's hydrostatic part.
 template <class Real>
 struct DiffusionConstants {
     Real two_delta_h_c = 0;
-    Real hydrostatic[3] = {0, 0, 0};
+    Real g[3] = {0, 0, 0};
 };
 template <class Real>
 DiffusionConstants<Real> constants_of(const DensityDiffusion& d) {
     DiffusionConstants<Real> k;
     k.two_delta_h_c = static_cast<Real>(2 * d.delta * d.h * d.sound_speed);
-    if (d.type == DensityDiffusion::Type::Fourtakas)
-        for (int a = 0; a < 3; ++a)
-            k.hydrostatic[a] =
-                static_cast<Real>(d.rest_density * d.gravity[a] / (d.sound_speed * d.sound_speed));
+    for (int a = 0; a < 3; ++a)
+        k.g[a] = static_cast<Real>(d.gravity[a]);
     return k;
 }
 
@@ -147,7 +149,7 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
 // evaluated here (a wall's row, which the forces pass does not visit); with
 // diffusion, the density-diffusion term over the fluid neighbours divided by
 // rho_i (the caller multiplies the sum by rho_i).
-template <int Dimension, bool factor_given, bool diffusion, class Real>
+template <int Dimension, bool factor_given, Diffusion diffusion, class Real>
 Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const KernelTable& kernel,
                     const ContinuityArrays<Real>& in, const Real* given,
                     const DiffusionConstants<Real>& k) {
@@ -157,12 +159,14 @@ Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const Kernel
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real* m_over_rho = in.m_over_rho;
-    const Real *rho = in.rho, *fluid = in.fluid;
+    const Real *rho = in.rho, *fluid = in.fluid, *kh = in.k;
+    constexpr bool diffusive = diffusion != Diffusion::none;
     const KernelTable::GradientFactor<Real> gradient_factor = kernel.gradient_factor<Real>();
     const Real xi = x0[i], yi = x1[i], zi = Dimension == 3 ? x2[i] : Real(0);
     const Real ui = u0[i], vi = u1[i], wi = Dimension == 3 ? u2[i] : Real(0);
-    const Real rho_i = diffusion ? rho[i] : Real(0);
-    const Real gx = k.hydrostatic[0], gy = k.hydrostatic[1], gz = k.hydrostatic[2];
+    const Real rho_i = diffusive ? rho[i] : Real(0);
+    const Real k_i = diffusion == Diffusion::fourtakas ? kh[i] : Real(0);
+    const Real gx = k.g[0], gy = k.g[1], gz = k.g[2];
     Real sum = 0, spread = 0;
     const std::uint32_t* list = neighbours.begin(i);
     const std::ptrdiff_t count = neighbours.end(i) - list;
@@ -182,18 +186,21 @@ Real continuity_sum(std::size_t i, const NeighbourList& neighbours, const Kernel
         if constexpr (Dimension == 3)
             dot += (wi - u2[j]) * dz;
         sum += m_over_rho[j] * f * dot;
-        if constexpr (diffusion) {
+        if constexpr (diffusion == Diffusion::molteni) {
+            spread -= fluid[j] * (rho[j] - rho_i) * f * m_over_rho[j];
+        } else if constexpr (diffusion == Diffusion::fourtakas) {
             // x_j - x_i = -(dx, dy, dz): the hydrostatic rho_j - rho_i.
-            const Real hydrostatic = -(gx * dx + gy * dy + (Dimension == 3 ? gz * dz : Real(0)));
+            const Real down = -(gx * dx + gy * dy + (Dimension == 3 ? gz * dz : Real(0)));
+            const Real hydrostatic = Real(0.5) * (k_i + kh[j]) * down;
             spread -= fluid[j] * (rho[j] - rho_i - hydrostatic) * f * m_over_rho[j];
         }
     }
-    if constexpr (diffusion)
+    if constexpr (diffusive)
         return sum + k.two_delta_h_c * spread / rho_i;
     return sum;
 }
 
-template <int Dimension, bool diffusion, class Real>
+template <int Dimension, Diffusion diffusion, class Real>
 void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
                    const KernelTable& kernel, bool walls_by_continuity,
                    const ContinuityArrays<Real>& in, const Real* fluid_factors,
@@ -210,8 +217,9 @@ void density_rates(ParticleStore& particles, const NeighbourList& neighbours,
             drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, true, diffusion>(
                                    p, neighbours, kernel, in, fluid_factors, k));
         else if (kind[i] == Kind::Wall && walls_by_continuity)
-            drho[i] = rho[i] * static_cast<double>(continuity_sum<Dimension, false, false, Real>(
-                                   p, neighbours, kernel, in, nullptr, k));
+            drho[i] = rho[i] *
+                      static_cast<double>(continuity_sum<Dimension, false, Diffusion::none, Real>(
+                          p, neighbours, kernel, in, nullptr, k));
         else
             drho[i] = 0;
     }
@@ -280,21 +288,26 @@ void run_density_rates(ParticleStore& particles, const NeighbourList& neighbours
                        const ContinuityArrays<Real>& in, const Real* factors,
                        const DensityDiffusion& diffusion) {
     const DiffusionConstants<Real> k = constants_of<Real>(diffusion);
-    const bool on = diffusion.type != DensityDiffusion::Type::None;
-    if (particles.dimension() == 3) {
-        if (on)
-            density_rates<3, true>(particles, neighbours, kernel, walls_by_continuity, in, factors,
-                                   k);
+    auto run = [&]<int Dimension, Diffusion form>() {
+        density_rates<Dimension, form>(particles, neighbours, kernel, walls_by_continuity, in,
+                                       factors, k);
+    };
+    auto in_dimension = [&]<Diffusion form>() {
+        if (particles.dimension() == 3)
+            run.template operator()<3, form>();
         else
-            density_rates<3, false>(particles, neighbours, kernel, walls_by_continuity, in, factors,
-                                    k);
-    } else {
-        if (on)
-            density_rates<2, true>(particles, neighbours, kernel, walls_by_continuity, in, factors,
-                                   k);
-        else
-            density_rates<2, false>(particles, neighbours, kernel, walls_by_continuity, in, factors,
-                                    k);
+            run.template operator()<2, form>();
+    };
+    switch (diffusion.type) {
+        case DensityDiffusion::Type::None:
+            in_dimension.template operator()<Diffusion::none>();
+            break;
+        case DensityDiffusion::Type::MolteniColagrossi:
+            in_dimension.template operator()<Diffusion::molteni>();
+            break;
+        case DensityDiffusion::Type::Fourtakas:
+            in_dimension.template operator()<Diffusion::fourtakas>();
+            break;
     }
 }
 
@@ -366,6 +379,8 @@ void compute_density_rates(ParticleStore& particles, const NeighbourList& neighb
     auto m_over_rho = [&](std::ptrdiff_t i) { return m[i] / rho[i]; };
     auto is_fluid = [&](std::ptrdiff_t i) { return kind[i] == Kind::Fluid ? 1.0 : 0.0; };
     const bool diffusive = diffusion.type != DensityDiffusion::Type::None;
+    if (diffusion.type == DensityDiffusion::Type::Fourtakas && !diffusion.hydrostatic_gradient)
+        throw std::logic_error("Fourtakas's density diffusion without each point's rho / c^2");
 
     // The fluid rows' F(r) from the forces pass of this step, over this neighbour list.
     const std::size_t factors = terms.precision == Precision::Double
@@ -381,6 +396,7 @@ void compute_density_rates(ParticleStore& particles, const NeighbourList& neighb
         if (diffusive) {
             in.rho = rho;
             in.fluid = per_point(terms.fluid, n, is_fluid);
+            in.k = diffusion.hydrostatic_gradient;
         }
         run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
                           terms.gradient_factor.data(), diffusion);
@@ -388,12 +404,14 @@ void compute_density_rates(ParticleStore& particles, const NeighbourList& neighb
     }
     // The positions' copies are the forces pass's: the points have not moved since.
     SinglePrecisionCopies& c = terms.single;
-    std::array<ColumnCopy, 4> columns{};
+    std::array<ColumnCopy, 5> columns{};
     std::size_t count = 0;
     for (int d = 0; d < particles.dimension(); ++d)
         columns[count++] = {&c.velocity[d], u.c[d]};
     if (diffusive)
         columns[count++] = {&c.density, rho};
+    if (diffusion.hydrostatic_gradient)
+        columns[count++] = {&c.hydrostatic_gradient, diffusion.hydrostatic_gradient};
     copy_in_single(columns, count, n);
     ContinuityArrays<float> in{};
     for (int d = 0; d < particles.dimension(); ++d) {
@@ -404,6 +422,7 @@ void compute_density_rates(ParticleStore& particles, const NeighbourList& neighb
     if (diffusive) {
         in.rho = c.density.data();
         in.fluid = per_point(c.fluid, n, is_fluid);
+        in.k = diffusion.hydrostatic_gradient ? c.hydrostatic_gradient.data() : nullptr;
     }
     run_density_rates(particles, neighbours, kernel, walls_by_continuity, in,
                       terms.gradient_factor_single.data(), diffusion);

@@ -34,17 +34,25 @@ struct ArtificialViscosity {
 //   drho_i/dt += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (-F_ij) m_j/rho_j
 // (F = W'(r)/r < 0, so density flows from the denser point). Molteni and
 // Colagrossi (2009) take rho^H_ji = 0; Fourtakas et al. (2019), as
-// DualSPHysics's "DDT2", take the hydrostatic difference
-// rho^H_ji = rho0 g.(x_j - x_i) / c0^2 (their (1 + dp/C_B)^(1/gamma) - 1 to
-// first order: within a kernel's support dp/C_B < 1e-2), so that a fluid at
-// rest under gravity is left alone instead of being diffused towards uniform
-// density. Off in the paper's scenes (method.md section 1).
+// DualSPHysics's "DDT2", the hydrostatic density difference, so that a
+// fluid at rest under gravity is left alone instead of being diffused
+// towards uniform density. Here it is the local one, rho^H_ji =
+// k_ij g.(x_j - x_i), k = rho / c^2(rho) the density's hydrostatic gradient
+// per unit of gravity at each point's own density, k_ij the pair's mean (so
+// that the term still moves density between pairs without making mass):
+// Fourtakas's rho0 [(1 + rho0 g z_ji / C_B)^(1/gamma) - 1] is that at
+// rho = rho0, to first order; in the hydrostatic tank (0.2 m of water, c^2
+// 3% larger at the floor with Tait's gamma = 7) that form put the pressure
+// slope 3.0% off, this one 2.5% (the reference scheme: 0.9%;
+// docs/decisions.md). Off in the paper's scenes (method.md section 1).
 struct DensityDiffusion {
     enum class Type { None, MolteniColagrossi, Fourtakas };
     Type type = Type::None;  // None: the continuity loop has no diffusion term at all
     double delta = 0.1;
-    double h = 0, sound_speed = 0, rest_density = 0;
+    double h = 0, sound_speed = 0;
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+    // Fourtakas: k = rho / c^2(rho) of every point (the caller's, per step).
+    const double* hydrostatic_gradient = nullptr;
 };
 
 // The arithmetic of the pair sums (scene: /fluid/precision). Single
@@ -57,7 +65,8 @@ enum class Precision { Double, Single };
 // made once per pass and kept between steps.
 struct SinglePrecisionCopies {
     std::vector<float> position[3], velocity[3];
-    std::vector<float> pressure_over_density2, mass, density, mass_over_density, fluid;
+    std::vector<float> pressure_over_density2, mass, density, mass_over_density, fluid,
+        hydrostatic_gradient;
 };
 
 // Per-point factors that every pair loop reads for each neighbour j

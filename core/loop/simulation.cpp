@@ -104,6 +104,10 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
             throw_plugin_fault(model.eos_origin, sound, "returned an invalid value",
                                "sound_speed() = " + format_number(model.sound_speed) +
                                    " m/s; expected a finite number > 0");
+        const std::string walls = f["wall_density"].get<std::string>();
+        model.wall_density = walls == "continuity" ? WallDensity::Continuity
+                             : walls == "rest"     ? WallDensity::Rest
+                                                   : WallDensity::Extrapolated;
         model.viscosity = {f["artificial_viscosity"].get<double>(), model.sound_speed, model.h};
         const std::string diffusion = f["density_diffusion"].get<std::string>();
         model.diffusion.type = diffusion == "molteni_colagrossi"
@@ -113,33 +117,31 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         model.diffusion.delta = f["density_diffusion_delta"].get<double>();
         model.diffusion.h = model.h;
         model.diffusion.sound_speed = model.sound_speed;
-        model.diffusion.rest_density = model.rest_density;
         model.diffusion.gravity = gravity_;
-        const std::string walls = f["wall_density"].get<std::string>();
-        model.wall_density = walls == "continuity" ? WallDensity::Continuity
-                             : walls == "rest"     ? WallDensity::Rest
-                                                   : WallDensity::Extrapolated;
-        if (model.wall_density == WallDensity::Extrapolated) {
-            const CallSite inverting =
-                CallSite::setup("inverting the equation of state", &scene.source);
-            const std::vector<double> rho = ExtrapolatedWallPressure::sample_densities(
+        if (model.wall_density == WallDensity::Extrapolated ||
+            model.diffusion.type == DensityDiffusion::Type::Fourtakas) {
+            const CallSite sampling =
+                CallSite::setup("sampling the equation of state", &scene.source);
+            const std::vector<double> rho = EquationOfStateTable::sample_densities(
                 model.rest_density, min_density_ratio_, max_density_ratio_);
             std::vector<double> p(rho.size());
-            call_plugin(model.eos_origin, inverting,
+            call_plugin(model.eos_origin, sampling,
                         [&] { model.eos->pressure(rho.data(), p.data(), rho.size()); });
             if (const std::size_t k = first_non_finite(p.data(), p.size()); k < p.size())
                 throw_plugin_fault(
-                    model.eos_origin, inverting, "returned a non-finite value",
+                    model.eos_origin, sampling, "returned a non-finite value",
                     "p(" + format_number(rho[k]) + ") = " + format_number(p[k]) + " Pa");
             try {
-                model.wall_pressure = ExtrapolatedWallPressure(rho, p);
+                model.eos_table = EquationOfStateTable(rho, p);
             } catch (const std::invalid_argument& e) {
-                throw_plugin_fault(model.eos_origin, inverting, "returned an invalid value",
+                throw_plugin_fault(model.eos_origin, sampling, "returned an invalid value",
                                    e.what());
             }
         }
         model.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
         fluid_ = std::move(model);
+        if (fluid_->wall_density == WallDensity::Extrapolated)
+            fluid_->wall_pressure = ExtrapolatedWallPressure(fluid_->eos_table);
 
         for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
             particles_.declare_vector(name);

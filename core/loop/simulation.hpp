@@ -42,11 +42,13 @@ struct FluidModel {
     PluginOrigin kernel_origin, eos_origin;  // who they are, for messages about their faults
     KernelTable table;
     double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
-    double sound_speed = 0;                                // the eos's, asked once at set-up
-    ArtificialViscosity viscosity;                         // alpha = 0 unless the scene asks for it
-    DensityDiffusion diffusion;                            // none unless the scene asks for it
+    double sound_speed = 0;                              // the eos's, asked once at set-up
+    ArtificialViscosity viscosity;                       // alpha = 0 unless the scene asks for it
+    DensityDiffusion diffusion;                          // none unless the scene asks for it
     WallDensity wall_density = WallDensity::Continuity;  // /fluid/wall_density
-    ExtrapolatedWallPressure wall_pressure;                // set up for WallDensity::Extrapolated
+    // The eos sampled, when extrapolated walls or Fourtakas's diffusion need it.
+    EquationOfStateTable eos_table;
+    ExtrapolatedWallPressure wall_pressure;  // set up for WallDensity::Extrapolated
     bool walls_by_continuity() const { return wall_density == WallDensity::Continuity; }
     // Whether the walls have rows in the neighbour list (some phase sums over their neighbours).
     bool walls_have_rows() const { return wall_density != WallDensity::Rest; }
@@ -172,6 +174,7 @@ class Simulation {
     CellList cells_;
     NeighbourList neighbours_;
     PairTerms pair_terms_;
+    std::vector<double> hydrostatic_gradient_;  // rho / c^2 per point, for Fourtakas's diffusion
     int sort_every_ = 20;  // steps between sorts of the store into cell order; 0 = never
     std::uint64_t interactions_ = 0;
     PhaseClock clock_;

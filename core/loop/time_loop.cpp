@@ -289,8 +289,21 @@ void Simulation::compute_density_rates() {
     if (!fluid_)
         return;
     PhaseTimer timer(clock_, "continuity");
+    DensityDiffusion diffusion = fluid_->diffusion;
+    if (diffusion.type == DensityDiffusion::Type::Fourtakas) {
+        // Each point's hydrostatic density gradient per unit of gravity, rho / c^2(rho).
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
+        hydrostatic_gradient_.resize(particles_.size());
+        const double* rho = particles_.scalar(field::density);
+        const EquationOfStateTable& eos = fluid_->eos_table;
+        double* k = hydrostatic_gradient_.data();
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+            k[i] = rho[i] / eos.slope_at(rho[i]);
+        diffusion.hydrostatic_gradient = k;
+    }
     swell::compute_density_rates(particles_, neighbours_, fluid_->table,
-                                 fluid_->walls_by_continuity(), pair_terms_, fluid_->diffusion);
+                                 fluid_->walls_by_continuity(), pair_terms_, diffusion);
 }
 
 void Simulation::drift() {

@@ -8,46 +8,6 @@
 
 namespace swell {
 
-namespace {
-// Samples of the equation of state: 1e-5 of rho0 apart over the health
-// check's band, so that linear interpolation of its inverse is exact to
-// rounding for any smooth stiff law (Tait's curvature is 42 p0 / rho0^2).
-constexpr int samples = 1 << 16;
-}  // namespace
-
-std::vector<double> ExtrapolatedWallPressure::sample_densities(double rest_density, double lowest,
-                                                               double highest) {
-    std::vector<double> rho(samples);
-    const double step = (highest - lowest) * rest_density / (samples - 1);
-    for (int k = 0; k < samples; ++k)
-        rho[static_cast<std::size_t>(k)] = lowest * rest_density + k * step;
-    return rho;
-}
-
-ExtrapolatedWallPressure::ExtrapolatedWallPressure(const std::vector<double>& densities,
-                                                   const std::vector<double>& pressures)
-    : rho_lowest_(densities.front()), drho_(densities[1] - densities[0]), pressure_(pressures) {
-    for (std::size_t k = 1; k < pressure_.size(); ++k)
-        if (!(pressure_[k] > pressure_[k - 1]))
-            throw std::invalid_argument(
-                "extrapolated walls need a pressure that grows with density; the equation of "
-                "state gives p(" +
-                std::to_string(densities[k]) + ") = " + std::to_string(pressure_[k]) +
-                " Pa after p(" + std::to_string(densities[k - 1]) +
-                ") = " + std::to_string(pressure_[k - 1]) + " Pa");
-}
-
-double ExtrapolatedWallPressure::density_for(double p) const {
-    if (p <= pressure_.front())
-        return rho_lowest_;
-    if (p >= pressure_.back())
-        return rho_lowest_ + static_cast<double>(pressure_.size() - 1) * drho_;
-    const auto above = std::upper_bound(pressure_.begin(), pressure_.end(), p);
-    const std::size_t k = static_cast<std::size_t>(above - pressure_.begin()) - 1;
-    const double t = (p - pressure_[k]) / (pressure_[k + 1] - pressure_[k]);
-    return rho_lowest_ + (static_cast<double>(k) + t) * drho_;
-}
-
 void ExtrapolatedWallPressure::apply(ParticleStore& particles, const NeighbourList& neighbours,
                                      const KernelTable& kernel,
                                      const Eigen::Vector3d& gravity) const {
@@ -59,8 +19,9 @@ void ExtrapolatedWallPressure::apply(ParticleStore& particles, const NeighbourLi
     const Kind* kind = particles.kind();
     const MinimumImage image = neighbours.image();
     const double gx = gravity[0], gy = gravity[1], gz = gravity[2];
-    const double p_rest = std::max(0.0, pressure_[0]);  // of an unwetted wall: none below zero
-    const double rho_rest = density_for(p_rest);
+    const EquationOfStateTable& eos = *eos_;
+    const double p_rest = std::max(0.0, eos.lowest_pressure());  // an unwetted wall's: none below 0
+    const double rho_rest = eos.density_for(p_rest);
 
     // A wall reads only fluid points, so the walls can be written as they go.
 #pragma omp parallel for schedule(dynamic, 64)
@@ -85,7 +46,7 @@ void ExtrapolatedWallPressure::apply(ParticleStore& particles, const NeighbourLi
         }
         const double pressure = sum_w > 0 ? (sum_pw + sum_rho_r_w) / sum_w : p_rest;
         p[i] = std::max(pressure, p_rest);
-        rho[i] = p[i] == p_rest ? rho_rest : density_for(p[i]);
+        rho[i] = p[i] == p_rest ? rho_rest : eos.density_for(p[i]);
     }
 }
 

@@ -21,10 +21,9 @@
 // fluid at a free surface into itself (docs/decisions.md).
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 
+#include "fluid/equation_of_state_table.hpp"
 #include "fluid/kernel_table.hpp"
 #include "neighbors/neighbour_list.hpp"
 #include "swell/particle_store.hpp"
@@ -34,25 +33,15 @@ namespace swell {
 class ExtrapolatedWallPressure {
   public:
     ExtrapolatedWallPressure() = default;
-    // The densities at which to sample the equation of state to invert it
-    // (any monotone plugin): [lowest, highest] x rest_density.
-    static std::vector<double> sample_densities(double rest_density, double lowest, double highest);
-    // From the pressures at those densities; throws std::invalid_argument
-    // naming the first sample where the pressure does not grow with density.
-    ExtrapolatedWallPressure(const std::vector<double>& densities,
-                             const std::vector<double>& pressures);
+    explicit ExtrapolatedWallPressure(const EquationOfStateTable& eos) : eos_(&eos) {}
 
     // Sets "pressure" and "density" of every wall point from its fluid
     // neighbours; needs the walls' rows in the neighbour list.
     void apply(ParticleStore& particles, const NeighbourList& neighbours, const KernelTable& kernel,
                const Eigen::Vector3d& gravity) const;
 
-    // The density whose pressure is p (clamped to the table's range).
-    double density_for(double p) const;
-
   private:
-    double rho_lowest_ = 0, drho_ = 0;  // the samples' densities
-    std::vector<double> pressure_;      // p(rho_lowest_ + k drho_), increasing
+    const EquationOfStateTable* eos_ = nullptr;  // the fluid model's, which outlives this
 };
 
 }  // namespace swell

@@ -110,7 +110,7 @@ swell_cli_test(plugin.eos_nan_mid_run 1
 # Extrapolated walls invert the equation of state over the health check's
 # density band at set-up: a NaN anywhere in it is found before the run.
 swell_cli_test(plugin.eos_nan_found_by_extrapolated_walls 2
-  "/fluid/eos: eos 'nan_above_rest' from /.*/broken_nan_models\\.so returned a non-finite value during 'inverting the equation of state': p\\(1001\\.0[0-9]+\\) = nan Pa"
+  "/fluid/eos: eos 'nan_above_rest' from /.*/broken_nan_models\\.so returned a non-finite value during 'sampling the equation of state': p\\(1001\\.0[0-9]+\\) = nan Pa"
   ENV "${broken}/nan_models"
   -- validate ${valid} "--set=/fluid/eos={\"type\":\"nan_above_rest\"}" "--set=/fluid/wall_density=\"extrapolated\"")
 swell_cli_test(plugin.kernel_nan_at_setup 2

@@ -213,8 +213,14 @@ std::vector<double> diffusion_part(Block& block, swell::DensityDiffusion::Type t
     d.type = type;
     d.h = block.h;
     d.sound_speed = 20;
-    d.rest_density = 1000;
     d.gravity = gravity;
+    // Tait with c0 = 20, gamma = 7: c^2 = c0^2 (rho/rho0)^6.
+    std::vector<double> k(block.store.size());
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        const double rho = block.store.scalar(field::density)[i];
+        k[i] = rho / (400 * std::pow(rho / 1000, 6));
+    }
+    d.hydrostatic_gradient = k.data();
     swell::compute_density_rates(block.store, neighbours, table, false, terms, d);
     std::vector<double> part(without.size());
     for (std::size_t i = 0; i < part.size(); ++i)
@@ -243,11 +249,13 @@ TEST(DensityDiffusion, MovesDensityBetweenPairsWithoutMakingMass) {
     }
 }
 
-// A fluid at rest in hydrostatic balance, rho = rho0 (1 + rho0 g.(x - x_s) / c0^2)
-// to first order: Fourtakas et al.'s form leaves it alone (to rounding),
-// Molteni and Colagrossi's diffuses it towards uniform density (the
-// deeper, denser points lose density), which is why the former is the one
-// for scenes under gravity.
+// A fluid at rest in hydrostatic balance under Tait's law (c0 = 20,
+// gamma = 7): dp = rho g dd with dp = c^2 drho, c^2 = c0^2 (rho/rho0)^6, so
+// rho = rho0 (1 + 6 g d / c0^2)^(1/6) at depth d:
+// Fourtakas et al.'s form with the local rho / c^2 leaves it alone (the
+// pair's mean of it misses the curve by the square of the pair's depth
+// difference), Molteni and Colagrossi's diffuses it towards uniform density,
+// which is why the former is the one for scenes under gravity.
 TEST(DensityDiffusion, FourtakasLeavesAHydrostaticColumnAloneMolteniDoesNot) {
     using Type = swell::DensityDiffusion::Type;
     const Eigen::Vector3d g(0, -9.81, 0);
@@ -255,7 +263,7 @@ TEST(DensityDiffusion, FourtakasLeavesAHydrostaticColumnAloneMolteniDoesNot) {
         double* rho = block.store.scalar(field::density);
         for (std::size_t i = 0; i < block.store.size(); ++i) {
             const double y = block.store.vector_at(field::position, i)[1];
-            rho[i] = 1000 * (1 + 1000 * 9.81 * (0.16 - y) / (1000 * 20 * 20));
+            rho[i] = 1000 * std::pow(1 + 6 * 9.81 * (0.16 - y) / (20 * 20), 1 / 6.0);
         }
     };
     Block a, b;
@@ -269,5 +277,5 @@ TEST(DensityDiffusion, FourtakasLeavesAHydrostaticColumnAloneMolteniDoesNot) {
         largest_molteni = std::max(largest_molteni, std::abs(molteni[i]));
     }
     EXPECT_GT(largest_molteni, 1.0);  // kg/m^3/s: a visible drift
-    EXPECT_LT(largest_fourtakas, 1e-9 * largest_molteni);
+    EXPECT_LT(largest_fourtakas, 1e-5 * largest_molteni);
 }

@@ -98,16 +98,18 @@ TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
         }
 }
 
-// The inverse of the equation of state that gives the walls their density.
-TEST(ExtrapolatedWallPressure, InvertsTheEquationOfState) {
+// The equation of state sampled for the walls' density and diffusion's
+// hydrostatic gradient: its inverse and its slope c^2 (Tait: c0^2 (rho/rho0)^6).
+TEST(EquationOfStateTable, InvertsTheEquationOfStateAndGivesItsSlope) {
     auto scene =
         load("scenes/hydrostatic/hydrostatic_2d.json", {"/fluid/wall_density=\"extrapolated\""});
     swell::Simulation s(scene);
-    const swell::ExtrapolatedWallPressure& walls = s.fluid()->wall_pressure;
+    const swell::EquationOfStateTable& eos = s.fluid()->eos_table;
     for (const double rho : {1000.0, 1000.5, 1012.0, 1100.0, 1400.0}) {
         double p = 0;
         s.fluid()->eos->pressure(&rho, &p, 1);
-        EXPECT_NEAR(walls.density_for(p), rho, 1e-6 * rho) << "rho " << rho;
+        EXPECT_NEAR(eos.density_for(p), rho, 1e-6 * rho) << "rho " << rho;
+        EXPECT_NEAR(eos.slope_at(rho), 400 * std::pow(rho / 1000, 6), 1e-3 * 400) << "rho " << rho;
     }
 }
 
