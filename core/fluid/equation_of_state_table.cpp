@@ -33,7 +33,7 @@ EquationOfStateTable::EquationOfStateTable(const std::vector<double>& densities,
 }
 
 double EquationOfStateTable::density_for(double p) const {
-    if (p <= pressure_.front())
+    if (!(p > pressure_.front()))  // NaN too: the health check reports the point
         return rho_lowest_;
     if (p >= pressure_.back())
         return rho_lowest_ + static_cast<double>(pressure_.size() - 1) * drho_;
@@ -46,8 +46,10 @@ double EquationOfStateTable::density_for(double p) const {
 double EquationOfStateTable::slope_at(double rho) const {
     const double x = (rho - rho_lowest_) / drho_;
     const std::size_t last = pressure_.size() - 2;
-    const std::size_t k =
-        x <= 0 ? 0 : std::min(last, static_cast<std::size_t>(x));  // the interval holding rho
+    // The interval holding rho; NaN takes the first (the health check reports the point).
+    const std::size_t k = !(x > 0)                         ? 0
+                          : x >= static_cast<double>(last) ? last
+                                                           : static_cast<std::size_t>(x);
     return (pressure_[k + 1] - pressure_[k]) / drho_;
 }
 
