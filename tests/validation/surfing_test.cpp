@@ -84,9 +84,8 @@ TEST(Surfing, QuickVariantRunsWithTheControllerAndThePointBalanceCloses) {
                               scene.resolved["bodies"][0]["hold_until"].get<double>();
     EXPECT_EQ(board.tracking_steps, std::llround(controlled / tau));
     // The extrapolated floor holds, with no_penetration as its backstop: no
-    // fluid crossed it, and the backstop acted on few points (it held back
-    // 3 in 10,000 point-steps at full resolution; the rest-density floor let
-    // 2.7 a step through).
+    // fluid crossed it (the rest-density floor let 2.7 points a step through
+    // at full resolution; docs/decisions.md).
     EXPECT_EQ(s.wall_crossings().total_crossed(), 0);
     std::printf("quick surfing: no_penetration held back %lld fluid points\n",
                 static_cast<long long>(s.wall_crossings().total_held_back()));
