@@ -16,6 +16,7 @@
 #include "plugin/finite_outputs.hpp"
 #include "rigid/body_geometry.hpp"
 #include "rigid/rigid_coupling.hpp"
+#include "scene/plain_name.hpp"
 
 namespace swell {
 
@@ -260,14 +261,11 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
         spec.contains("name") ? spec["name"].get<std::string>() : "body" + std::to_string(index);
     // The body's series is NAME.csv in the run folder: the name must make a
     // plain file name that no other output uses.
-    const bool plain = !body.name.empty() && body.name.find_first_not_of(
-                                                 "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUV"
-                                                 "WXYZ0123456789_-") == std::string::npos;
-    if (!plain || body.name == "series" || body.name == "probes")
-        scene.source.fail(pointer + "/name",
-                          "expected a name of letters, digits, '_' and '-' other than 'series' "
-                          "and 'probes' (it names the body's NAME.csv), found \"" +
-                              body.name + "\"");
+    if (!is_plain_name(body.name) || body.name == "series" || body.name == "probes")
+        scene.source.fail(pointer + "/name", std::string("expected a name of ") + plain_name_rule +
+                                                 " other than 'series' and 'probes' (it names "
+                                                 "the body's NAME.csv), found \"" +
+                                                 body.name + "\"");
     for (const auto& other : bodies_)
         if (other.name == body.name)
             scene.source.fail(pointer + "/name", "expected a name no other body has, found \"" +
