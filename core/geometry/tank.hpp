@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "swell/domain.hpp"
 #include "geometry/lattice_range.hpp"
+#include "swell/domain.hpp"
 
 namespace swell {
 

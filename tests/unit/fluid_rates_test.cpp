@@ -96,9 +96,8 @@ struct Rates {
     std::vector<double> density_rate;
 };
 
-Rates rates(Block& block, Precision precision, double alpha) {
-    const CubicSpline3d kernel;
-    const swell::KernelTable table(kernel, block.h, 3);
+// The block's neighbour list, with rows for its fluid and its walls.
+swell::NeighbourList neighbours_of(Block& block, const swell::KernelTable& table) {
     swell::CellList cells;
     cells.build(block.store, block.domain, table.radius());
     swell::NeighbourList neighbours;
@@ -106,6 +105,13 @@ Rates rates(Block& block, Precision precision, double alpha) {
     rows[static_cast<int>(Kind::Fluid)] = true;
     rows[static_cast<int>(Kind::Wall)] = true;
     neighbours.build(cells, block.store, rows);
+    return neighbours;
+}
+
+Rates rates(Block& block, Precision precision, double alpha) {
+    const CubicSpline3d kernel;
+    const swell::KernelTable table(kernel, block.h, 3);
+    const swell::NeighbourList neighbours = neighbours_of(block, table);
     swell::PairTerms terms;
     const swell::ArtificialViscosity viscosity{alpha, 20.0, block.h};
     swell::compute_accelerations(block.store, neighbours, table, Eigen::Vector3d::Zero(), viscosity,
@@ -198,12 +204,7 @@ std::vector<double> diffusion_part(Block& block, swell::DensityDiffusion::Type t
                                    const Eigen::Vector3d& gravity) {
     const CubicSpline3d kernel;
     const swell::KernelTable table(kernel, block.h, 3);
-    swell::CellList cells;
-    cells.build(block.store, block.domain, table.radius());
-    swell::NeighbourList neighbours;
-    std::array<bool, swell::kind_count> rows{};
-    rows[static_cast<int>(Kind::Fluid)] = true;
-    neighbours.build(cells, block.store, rows);
+    const swell::NeighbourList neighbours = neighbours_of(block, table);
     swell::PairTerms terms;
     swell::compute_accelerations(block.store, neighbours, table, gravity, {}, terms);
     swell::compute_density_rates(block.store, neighbours, table, false, terms);

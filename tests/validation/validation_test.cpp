@@ -65,11 +65,11 @@ double interpolate(const std::vector<std::pair<double, double>>& series, double 
 }
 
 struct FrontComparison {
-    double worst_error = 0;          // largest |Z - Z_data| / Z_data over T in [0.5, 3]
-    double origin_shift = 0;         // the experiment's delay in T that fits best (least squares)
-    double worst_shifted_error = 0;  // the largest error once the data's T is moved by that delay
-    double speed = 0;                // dZ/dT of the run over T in [2.5, 3]
-    double data_speed = 0;           // dZ/dT of the data over T in [2.5, 3]
+    double worst_error = 0;           // largest |Z - Z_data| / Z_data over T in [0.5, 3]
+    double origin_shift = 0;          // the experiment's delay in T that fits best (least squares)
+    double worst_shifted_error = 0;   // the largest error once the data's T is moved by that delay
+    double speed = 0;                 // dZ/dT of the run over T in [2.5, 3]
+    double data_speed = 0;            // dZ/dT of the data over T in [2.5, 3]
     std::int64_t wall_crossings = 0;  // fluid points that crossed into the tank's walls
 };
 
