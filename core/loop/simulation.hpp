@@ -70,6 +70,10 @@ class Simulation {
     // Builds the store and every model the scene names, and nothing else.
     // Throws InputError (the scene or a plugin is wrong).
     explicit Simulation(LoadedScene& scene);
+    // Not copied or moved: the extrapolated walls keep a pointer to the
+    // fluid model's equation-of-state table.
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
 
     // Checkpoints (simulation_checkpoint.cpp): the whole state, with the
     // resolved scene that made it and, for a run's rolling checkpoints, the
