@@ -53,7 +53,6 @@ class WallCrossings {
     const std::vector<std::int64_t>& held_back() const { return held_back_; }
     std::int64_t total_crossed() const;
     std::int64_t total_held_back() const;
-    bool holds_back() const { return hold_back_; }
     // A checkpoint's counts, in the order of names() (as many: checked by the caller).
     void restore(const std::vector<std::int64_t>& crossed,
                  const std::vector<std::int64_t>& held_back);

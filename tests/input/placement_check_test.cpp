@@ -9,21 +9,14 @@
 #include "errors.hpp"
 #include "loop/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "support/refusal.hpp"
 #include "support/scene_files.hpp"
 
 namespace {
 
 const char* const small = "tests/scenes/valid_small_2d.json";
 
-std::string refusal_of(const std::string& file, const std::vector<std::string>& sets) {
-    try {
-        swell::LoadedScene scene = swell_test::load(file, sets);
-        swell::Simulation simulation(scene);
-    } catch (const swell::InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+using swell_test::refusal_of;
 
 std::vector<std::string> warnings_of(const std::string& file,
                                      const std::vector<std::string>& sets) {

@@ -16,19 +16,12 @@
 #include "scene/memory_budget.hpp"
 #include "scene/point_estimate.hpp"
 #include "scene/scene_loader.hpp"
+#include "support/refusal.hpp"
 #include "support/scene_files.hpp"
 
 namespace {
 
-std::string refusal_of(const std::string& file, const std::vector<std::string>& sets) {
-    try {
-        swell::LoadedScene scene = swell_test::load(file, sets);
-        swell::Simulation simulation(scene);
-    } catch (const swell::InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+using swell_test::refusal_of;
 
 }  // namespace
 
