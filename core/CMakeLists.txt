@@ -49,7 +49,10 @@ add_library(swell_core SHARED
   output/run_log.cpp
   output/vtk_writer.cpp
   sweep/sweep_spec.cpp
-  sweep/sweep_runner.cpp)
+  sweep/sweep_runner.cpp
+  sweep/member_processes.cpp
+  sweep/slurm_script.cpp
+  loop/threads.cpp)
 add_library(swell::core ALIAS swell_core)
 set_target_properties(swell_core PROPERTIES
   OUTPUT_NAME swell-core

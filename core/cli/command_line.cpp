@@ -33,6 +33,20 @@ const std::vector<Option>& options() {
          "print warnings and errors only: no progress and no info lines (log.txt keeps them)"},
         {"--print", nullptr, "print the resolved scene, every default filled in"},
         {"--json", nullptr, "print one JSON object instead of the table"},
+        {"--threads", "N",
+         "OpenMP threads (default: OMP_NUM_THREADS, else every core; a sweep's members: the "
+         "cores / --jobs); results do not depend on it"},
+        {"--jobs", "N",
+         "members to run at once, each in a process of its own (default 1, in this process)"},
+        {"--member", "K",
+         "run member K only (0-based, in the sweep file's order), e.g. a job "
+         "array's task: --member $SLURM_ARRAY_TASK_ID"},
+        {"--slurm", nullptr,
+         "write DIR/slurm/: a Slurm job array of the members, a collecting job, submit.sh; run "
+         "nothing"},
+        {"--collect", nullptr,
+         "run nothing: write DIR/sweep.json with each member's state, list those that did not "
+         "finish (exit code 1 if any)"},
         {"--steps", "N", "steps to time (default 50)"},
         {"--warmup", "N", "unmeasured steps before them (default 5)"},
         {"--help", nullptr, "this text"},
@@ -55,8 +69,10 @@ const std::vector<Command>& commands() {
         {"run",
          "SCENE",
          false,
-         "SCENE [--set /pointer=value ...] [--out DIR] [--from CHECKPOINT] [--strict] [--quiet]\n"
-         "--resume DIR [--strict] [--quiet]",
+         "SCENE [--set /pointer=value ...] [--out DIR] [--from CHECKPOINT] [--threads N] "
+         "[--strict]\n"
+         "      [--quiet]\n"
+         "--resume DIR [--threads N] [--strict] [--quiet]",
          "run a scene; the run folder (default runs/<name>) gets the resolved\n"
          "scene, log.txt, series.csv, summary.json, ParaView frames and\n"
          "final.checkpoint",
@@ -70,27 +86,37 @@ const std::vector<Command>& commands() {
          "SIGINT (Ctrl-C) or SIGTERM: the step in progress is finished, a rolling\n"
          "checkpoint written, the series closed and summary.json marked\n"
          "\"interrupted\"; exit code 3. A second signal kills at once.",
-         {"--set", "--out", "--from", "--resume", "--strict", "--quiet", "--help"}},
+         {"--set", "--out", "--from", "--resume", "--threads", "--strict", "--quiet", "--help"}},
         {"sweep",
          "SWEEP",
          false,
-         "SWEEP [--out DIR] [--strict] [--quiet]",
+         "SWEEP [--out DIR] [--jobs N] [--threads N] [--strict] [--quiet]\n"
+         "SWEEP --member K [--out DIR] [--threads N] [--strict] [--quiet]\n"
+         "SWEEP --slurm [--out DIR] [--threads N] [--strict]\n"
+         "SWEEP --collect [--out DIR]",
          "run each member of a sweep file (a base scene and sets of --set\n"
          "overrides, or a grid of values) in DIR/<member> (default\n"
          "runs/<sweep name>); run again, it skips finished members and resumes\n"
          "an interrupted one",
-         "Every member's scene is checked before the first runs. Exit code 1 if\n"
-         "a member failed, 3 if interrupted (run the same command again).",
-         {"--out", "--strict", "--quiet", "--help"}},
+         "Every member's scene is checked before the first runs. --jobs N runs N\n"
+         "members at once (each with cores/N threads unless --threads says), with\n"
+         "one progress line; their consoles go to DIR/logs/. A member's folder is\n"
+         "the same whichever way it ran (timings aside). On a cluster, --slurm\n"
+         "writes a job array whose tasks run --member $SLURM_ARRAY_TASK_ID, and a\n"
+         "job that runs --collect after it (see docs/slurm.md).\n"
+         "Exit code 1 if a member failed (or, with --collect, did not finish), 3\n"
+         "if interrupted (run the same command again).",
+         {"--out", "--jobs", "--threads", "--member", "--slurm", "--collect", "--strict", "--quiet",
+          "--help"}},
         {"bench",
          "SCENE",
          false,
-         "SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--json]",
+         "SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--threads N] [--json]",
          "time N steps (default 50, after 5 unmeasured) without output: points,\n"
          "particle-steps and neighbour interactions per second, the share of\n"
          "each phase",
          "",
-         {"--steps", "--warmup", "--from", "--set", "--json", "--help"}},
+         {"--steps", "--warmup", "--from", "--set", "--threads", "--json", "--help"}},
         {"validate",
          "SCENE",
          false,
@@ -244,6 +270,16 @@ long long count(const std::string& text, const char* option) {
     return n;
 }
 
+// Threads and jobs: at least 1, and few enough to be meant (a typo of 40000
+// would start that many processes).
+int positive_count(const std::string& text, const char* option) {
+    const long long n = count(text, option);
+    if (n < 1 || n > 4096)
+        throw InputError(std::string(option) + " expects a whole number from 1 to 4096, found '" +
+                         text + "'");
+    return static_cast<int>(n);
+}
+
 }  // namespace
 
 std::string overview() {
@@ -386,6 +422,27 @@ Arguments parse_command_line(int argc, char** argv) {
             a.steps = count(value, "--steps");
         else if (name == "--warmup")
             a.warmup = count(value, "--warmup");
+        else if (name == "--threads")
+            a.threads = positive_count(value, "--threads");
+        else if (name == "--jobs")
+            a.jobs = positive_count(value, "--jobs");
+        else if (name == "--member")
+            a.member = count(value, "--member");
+        else if (name == "--slurm")
+            a.slurm = true;
+        else if (name == "--collect")
+            a.collect = true;
+    }
+    if (a.command == "sweep") {
+        const int modes = (a.member >= 0) + a.slurm + a.collect + (a.jobs > 1);
+        if (modes > 1)
+            throw InputError(
+                "'swell sweep' takes one of --jobs N, --member K, --slurm and --collect, found " +
+                std::to_string(modes));
+        if (a.collect && (a.threads > 0 || a.strict || a.quiet))
+            throw InputError(
+                "'swell sweep --collect' runs nothing; --threads, --strict and "
+                "--quiet do not go with it");
     }
 
     if (a.command == "help") {

@@ -22,6 +22,10 @@ struct Arguments {
     std::vector<SetOverride> overrides;
     bool strict = false, quiet = false, print = false, json = false;
     long long steps = 50, warmup = 5;
+    int threads = 0;        // --threads; 0 = the default
+    int jobs = 1;           // sweep --jobs
+    long long member = -1;  // sweep --member; -1 = every member
+    bool slurm = false, collect = false;
 };
 
 // Throws InputError (exit code 2) naming the argument, what was expected and

@@ -15,10 +15,13 @@
 #include "loop/run_folder.hpp"
 #include "loop/runner.hpp"
 #include "loop/simulation.hpp"
+#include "loop/threads.hpp"
 #include "plugin/closest_match.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_reference.hpp"
+#include "sweep/member_processes.hpp"
+#include "sweep/slurm_script.hpp"
 #include "sweep/sweep_runner.hpp"
 #include "swell/version.hpp"
 
@@ -28,6 +31,45 @@ namespace {
 void print_warnings(const swell::LoadedScene& scene) {
     for (const auto& warning : scene.warnings)
         std::fprintf(stderr, "swell: warning: %s\n", warning.c_str());
+}
+
+int sweep(const swell::cli::Arguments& a) {
+    const swell::SweepSpec spec = swell::load_sweep(a.scene);
+    swell::SweepOptions options;
+    options.out = a.out;
+    options.strict = a.strict;
+    options.quiet = a.quiet;
+    options.jobs = a.jobs;
+    options.threads = a.threads;
+    if (a.slurm) {
+        const auto scripts = swell::write_slurm_scripts(spec, options, swell::this_executable());
+        std::cout << "wrote " << scripts.members.string() << " (" << spec.members.size()
+                  << " array tasks), " << scripts.collect.string() << " and "
+                  << scripts.submit.string() << "\nsubmit with: bash " << scripts.submit.string()
+                  << "\n";
+        return swell::exit_code::ok;
+    }
+    if (a.collect) {
+        const auto states = swell::collect_sweep(spec, options);
+        std::size_t finished = 0;
+        for (const auto& s : states) {
+            if (s.status == "finished") {
+                ++finished;
+                continue;
+            }
+            std::cout << s.name << ": " << s.status << (s.error.empty() ? "" : ": " + s.error)
+                      << "\n";
+        }
+        std::cout << finished << " of " << states.size() << " members finished; states in "
+                  << (swell::sweep_folder(spec, options) / "sweep.json").string() << "\n";
+        return finished == states.size() ? swell::exit_code::ok : swell::exit_code::run_failed;
+    }
+    const swell::SweepResult result =
+        a.member >= 0 ? swell::run_sweep_member(spec, static_cast<std::size_t>(a.member), options)
+                      : swell::run_sweep(spec, options);
+    if (result.interrupted_by != 0)
+        return swell::exit_code::interrupted;
+    return result.failed > 0 ? swell::exit_code::run_failed : swell::exit_code::ok;
 }
 
 int list_plugins(const std::string& topic) {
@@ -73,6 +115,8 @@ int run(int argc, char** argv) {
     }
     if (a.command == "run" || a.command == "sweep")
         swell::install_interrupt_handlers();  // before anything takes long
+    if (a.threads > 0)
+        swell::use_threads(a.threads);
     if (a.command == "run") {
         swell::RunOptions options;
         options.strict = a.strict;
@@ -90,16 +134,8 @@ int run(int argc, char** argv) {
         const swell::RunResult result = swell::run_scene(scene, options);
         return result.interrupted_by != 0 ? swell::exit_code::interrupted : swell::exit_code::ok;
     }
-    if (a.command == "sweep") {
-        swell::SweepOptions options;
-        options.out = a.out;
-        options.strict = a.strict;
-        options.quiet = a.quiet;
-        const swell::SweepResult result = swell::run_sweep(swell::load_sweep(a.scene), options);
-        if (result.interrupted_by != 0)
-            return swell::exit_code::interrupted;
-        return result.failed > 0 ? swell::exit_code::run_failed : swell::exit_code::ok;
-    }
+    if (a.command == "sweep")
+        return sweep(a);
     if (a.command == "bench") {
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
         print_warnings(scene);

@@ -1,5 +1,6 @@
 #include "output/probes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -21,6 +22,16 @@ Probes::Probes(const nlohmann::json& spec, const std::filesystem::path& file,
             point[d] = p["point"][d].get<double>();
         points_.push_back(point);
     }
+    for (const auto& g : spec["surface"]) {
+        SurfaceGauge gauge;
+        gauge.min = gauge.max = Eigen::Vector3d::Zero();
+        for (int d = 0; d < simulation.particles().dimension(); ++d) {
+            gauge.min[d] = std::min(g["min"][d].get<double>(), g["max"][d].get<double>());
+            gauge.max[d] = std::max(g["min"][d].get<double>(), g["max"][d].get<double>());
+        }
+        gauge.up = g["up"].get<std::string>()[0] - 'x';
+        gauges_.push_back(gauge);
+    }
     if (!active())
         return;
     std::ostringstream header;
@@ -29,6 +40,8 @@ Probes::Probes(const nlohmann::json& spec, const std::filesystem::path& file,
         header << ",front_" << front;
     for (std::size_t k = 0; k < points_.size(); ++k)
         header << ",pressure_" << k;
+    for (std::size_t k = 0; k < gauges_.size(); ++k)
+        header << ",surface_" << k;
     out_ = std::make_unique<SeriesFile>(file, header.str(), resume);
     if (resume) {  // the checkpoint's step was sampled (or not due) before it was written
         last_step_ = simulation.steps();
@@ -53,6 +66,8 @@ void Probes::sample(const Simulation& simulation, bool force) {
         row << ',' << surge_front(simulation, front_axis_);
     for (const auto& p : points_)
         row << ',' << pressure_at(simulation, p);
+    for (const auto& g : gauges_)
+        row << ',' << surface_height(simulation, g);
     out_->write_row(row.str());
 }
 
@@ -94,6 +109,29 @@ double Probes::pressure_at(const Simulation& simulation, const Eigen::Vector3d& 
         weights += volume_weight;
     }
     return weights > 0 ? weighted / weights : std::numeric_limits<double>::quiet_NaN();
+}
+
+double Probes::surface_height(const Simulation& simulation, const SurfaceGauge& gauge) {
+    const auto& particles = simulation.particles();
+    const int dimension = particles.dimension();
+    const ConstVectorColumns x = particles.vector(field::position);
+    const double* rho = particles.scalar(field::density);
+    const double* m = particles.scalar(field::mass);
+    double volume = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (particles.kind()[i] != Kind::Fluid)
+            continue;
+        bool inside = true;
+        for (int d = 0; d < dimension && inside; ++d)
+            inside = x.c[d][i] >= gauge.min[d] && x.c[d][i] < gauge.max[d];
+        if (inside)
+            volume += m[i] / rho[i];
+    }
+    double section = 1;
+    for (int d = 0; d < dimension; ++d)
+        if (d != gauge.up)
+            section *= gauge.max[d] - gauge.min[d];
+    return gauge.min[gauge.up] + volume / section;
 }
 
 }  // namespace swell

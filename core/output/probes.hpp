@@ -22,7 +22,7 @@ class Probes {
     // sampling continues after the simulation's current step (already sampled).
     Probes(const nlohmann::json& spec, const std::filesystem::path& file,
            const Simulation& simulation, const std::optional<SeriesLengths>& resume);
-    bool active() const { return front_axis_ >= 0 || !points_.empty(); }
+    bool active() const { return front_axis_ >= 0 || !points_.empty() || !gauges_.empty(); }
     // Samples when due (and always when force is set).
     void sample(const Simulation& simulation, bool force = false);
     // Adds the file's length to `lengths` (nothing when there is no file).
@@ -34,11 +34,21 @@ class Probes {
     // NaN when no fluid point is within the support.
     static double pressure_at(const Simulation& simulation, const Eigen::Vector3d& point);
 
+    // A wave gauge: the free surface's height over a box, taken from the
+    // volume of fluid in it (sum of m/rho) rather than from the highest point,
+    // so that a drop thrown up by a splash does not read as the surface.
+    struct SurfaceGauge {
+        Eigen::Vector3d min, max;
+        int up = 1;
+    };
+    static double surface_height(const Simulation& simulation, const SurfaceGauge& gauge);
+
   private:
     double every_ = 0, next_ = 0;
     long long last_step_ = -1;
     int front_axis_ = -1;
     std::vector<Eigen::Vector3d> points_;
+    std::vector<SurfaceGauge> gauges_;
     std::unique_ptr<SeriesFile> out_;  // absent when nothing is asked for
 };
 

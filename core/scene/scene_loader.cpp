@@ -156,6 +156,9 @@ void check_consistency(const SceneSource& source, const Json& scene, int dimensi
                                          "scene has no /fluid");
         }
     }
+    for (std::size_t i = 0; i < scene["probes"]["surface"].size(); ++i)
+        check_box(source, scene["probes"]["surface"][i], "/probes/surface/" + std::to_string(i),
+                  dimension);
     for (std::size_t b = 0; b < scene["bodies"].size(); ++b) {
         const std::string pointer = "/bodies/" + std::to_string(b);
         if (!scene.contains("fluid"))

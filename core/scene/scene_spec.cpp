@@ -268,6 +268,18 @@ std::vector<ParameterSpec> make_scene_members() {
                     .default_value(Json::array())
                     .describe("record the fluid's pressure at points (Shepard-normalised SPH "
                               "interpolation over fluid points)"),
+                object_list("surface",
+                            {vector("min").unit_of("m").describe("a corner of the gauge's box"),
+                             vector("max").unit_of("m").describe("the opposite corner"),
+                             choice("up", {"x", "y", "z"})
+                                 .default_value("y")
+                                 .describe("the axis the surface height is measured along")})
+                    .default_value(Json::array())
+                    .describe("record the free-surface height over boxes (a wave gauge): the "
+                              "box's bottom plus the volume m/rho of the fluid points in it "
+                              "divided by its cross-section; a box reaching above the surface "
+                              "and across the flow's width gives a depth that one splash point "
+                              "cannot move"),
             })
             .default_value(Json::object())
             .describe("time series written to probes.csv (no file when nothing is asked for)"),

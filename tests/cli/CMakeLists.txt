@@ -196,6 +196,13 @@ add_test(NAME cli.sweep_from_a_checkpoint
           ${valid} ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_from)
 set_tests_properties(cli.sweep_from_a_checkpoint PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "sweep from a checkpoint: ok")
+# --jobs 2 against one after the other, --member K alone, --collect, and a
+# member that fails without stopping the others.
+add_test(NAME cli.sweep_jobs_member_collect
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_jobs.sh $<TARGET_FILE:swell>
+          ${scenes}/channel_body_2d.json ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_jobs)
+set_tests_properties(cli.sweep_jobs_member_collect PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "sweep jobs: ok" TIMEOUT 600)
 # A grid of 2 x 2: four members, each finished, in the order of the pointers (the last fastest).
 set(sweeps "${PROJECT_SOURCE_DIR}/tests/sweeps")
 add_test(NAME cli.sweep_grid_runs_every_member
