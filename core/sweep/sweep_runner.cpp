@@ -240,16 +240,16 @@ class SweepProgress {
         std::string eta = "?";
         if (work_done > 0.05)
             eta = format_duration(elapsed / work_done *
-                                  (static_cast<double>(to_go + running) - work_left_running_));
+                                  (static_cast<double>(to_go + running) - running_done_));
         std::printf(
             "%ssweep: %zu/%zu done (%zu failed), %zu running, %zu to go; elapsed %s, ETA %s%s",
             terminal_ ? "\r" : "", done, members_, failed, running, to_go,
             format_duration(elapsed).c_str(), eta.c_str(), terminal_ ? "   " : "\n");
         std::fflush(stdout);
     }
-    // The part of the running members' work already done, subtracted from
+    // How much of the running members' work is done (in members), taken off
     // what is left.
-    void set_running_progress(double done_of_running) { work_left_running_ = done_of_running; }
+    void set_running_progress(double done_of_running) { running_done_ = done_of_running; }
     void finish() {
         if (!quiet_ && terminal_)
             std::printf("\n");
@@ -258,7 +258,7 @@ class SweepProgress {
   private:
     std::size_t members_;
     bool quiet_, terminal_;
-    double work_left_running_ = 0;
+    double running_done_ = 0;
     std::chrono::steady_clock::time_point start_, last_;
 };
 
@@ -359,7 +359,8 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
                 ++result.failed;
                 ++done;
             }
-            finished_work += 1;
+            if (ended->exit_code != exit_code::interrupted && s.status != "interrupted")
+                finished_work += 1;  // a stopped member's work is not done
             write_index(spec, folder, running, crashed);
         }
         double running_work = 0;

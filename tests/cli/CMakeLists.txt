@@ -203,6 +203,16 @@ add_test(NAME cli.sweep_jobs_member_collect
           ${scenes}/channel_body_2d.json ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_jobs)
 set_tests_properties(cli.sweep_jobs_member_collect PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "sweep jobs: ok" TIMEOUT 600)
+# The paper's Table 1 at CI's size: quick scene, 2 mu x 2 theta~ x 1 Z~, --jobs 2,
+# tools/table1.py's layout and numbers against the members' summaries.
+if(SWELL_VALIDATION_TESTS)  # minutes of physics: not under the sanitizers
+  add_test(NAME cli.table1_reduced_sweep
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/table1_reduced.sh $<TARGET_FILE:swell> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/runs/table1_reduced)
+  set_tests_properties(cli.table1_reduced_sweep PROPERTIES
+    ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "table 1 reduced: ok"
+    TIMEOUT 900 LABELS "validation")
+endif()
 # A grid of 2 x 2: four members, each finished, in the order of the pointers (the last fastest).
 set(sweeps "${PROJECT_SOURCE_DIR}/tests/sweeps")
 add_test(NAME cli.sweep_grid_runs_every_member

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The paper's Table 1 and Figures 5 and 6 from one command, from the repository root:
+#
+#   tools/table1.sh [--jobs N] [--only table1|extended]
+#
+# 1. relaxes the paper's scene to t = 1.5 (runs/surfing_relaxed), unless done;
+# 2. runs scenes/surfing/table1.sweep.json (180 members) into
+#    docs/results/table1_runs and table1_extended.sweep.json (theta~ out to
+#    the flow's own -0.17 and past it, 120 members) into
+#    docs/results/table1_extended_runs, N members at a time (default 2);
+# 3. writes docs/results/table1.md and table1_extended.md with their figures
+#    (tools/table1.py).
+# Stopped (Ctrl-C) or cut off, the same command goes on where it was: the
+# sweep skips finished members and resumes interrupted ones. A sweep folder
+# committed by an earlier session goes on too, provided the relaxed state is
+# the one its members started from: its SHA-256 is kept in the sweep folder
+# (relaxed.sha256) and a different one is refused, since mixing members
+# from two relaxed states would make a table of neither.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+swell=${SWELL:-build/bin/swell}
+jobs=2
+only=""
+while [ $# -gt 0 ]; do
+  case $1 in
+    --jobs) jobs=$2; shift 2 ;;
+    --only) only=$2; shift 2 ;;
+    *) echo "tools/table1.sh: unknown argument '$1'; takes --jobs N and --only table1|extended" >&2; exit 2 ;;
+  esac
+done
+[ -x "$swell" ] || { echo "tools/table1.sh: no $swell; build first (README) or set SWELL" >&2; exit 2; }
+
+relaxed=runs/surfing_relaxed/final.checkpoint
+if [ ! -f "$relaxed" ]; then
+  echo "table1: relaxing the paper's scene to t = 1.5 (runs/surfing_relaxed)"
+  "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
+    --out runs/surfing_relaxed --quiet
+fi
+sha=$(sha256sum "$relaxed" | cut -d' ' -f1)
+
+sweep() {  # sweep NAME: scenes/surfing/NAME.sweep.json into docs/results/NAME_runs
+  local name=$1 out=docs/results/$1_runs
+  mkdir -p "$out"
+  if [ -f "$out/relaxed.sha256" ] && [ "$(cat "$out/relaxed.sha256")" != "$sha" ]; then
+    echo "tools/table1.sh: $relaxed (SHA-256 $sha) is not the relaxed state the members in $out" \
+         "started from ($(cat "$out/relaxed.sha256")); expected the same state: relax with the same" \
+         "build, or move $out away to start the sweep again" >&2
+    exit 1
+  fi
+  echo "$sha" >"$out/relaxed.sha256"
+  # Exit code 1 (a member failed) still makes a table, which lists it; 2 (a
+  # refused sweep) and 3 (interrupted) stop here.
+  local rc=0
+  "$swell" sweep "scenes/surfing/$name.sweep.json" --out "$out" --jobs "$jobs" || rc=$?
+  [ "$rc" -le 1 ] || exit "$rc"
+}
+[ "$only" = extended ] || sweep table1
+[ "$only" = table1 ] || sweep table1_extended
+
+command="tools/table1.sh --jobs $jobs"
+[ "$only" = extended ] ||
+  /usr/bin/python3 tools/table1.py docs/results/table1_runs --out docs/results/table1.md --command "$command"
+[ "$only" = table1 ] ||
+  /usr/bin/python3 tools/table1.py docs/results/table1_runs docs/results/table1_extended_runs \
+    --out docs/results/table1_extended.md --command "$command"
