@@ -267,6 +267,8 @@ def main():
     parser.add_argument("--check", action="store_true",
                         help="fail unless every cell equals the mean of its members' summaries")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--compare", action="append", default=[], metavar="LABEL=SWEEP_DIR",
+                        help="a comparison row: the cells of another sweep beside ours")
     args = parser.parse_args()
 
     members = read_members(args.sweeps)
@@ -342,6 +344,23 @@ def main():
                          f"| {m['sweep']}/{m['name']} | {m['mu']:g} | {m['theta']:g} | {m['z']:g} | "
                          f"{m['status']} | {stop_of(m.get('message', '')) if m['status'] == 'failed' else ''} |"
                          for m in stopped) + "\n\n</details>\n")
+    for spec in args.compare:
+        label, folder = spec.split("=", 1)
+        other = [m for m in read_members([Path(folder)]) if m["mu"] is not None]
+        ocells, oincomplete = cells_of(other)
+        ozs = sorted({m["z"] for m in other})
+        ovalues = table_of(ocells, oincomplete, ozs)
+        bound = lower_bound_table(other, ozs)
+        rows = ["| cell | ours | " + label + " | the paper's |", "|---|---|---|---|"]
+        for k in sorted({(m["mu"], m["theta"]) for m in other}):
+            theirs = fmt(ovalues.get(k)) or (f"{bound[k]:.2e} (lower bound: " + ", ".join(
+                f"{m['name']} {stop_of(m.get('message', ''))}" for m in other
+                if (m["mu"], m["theta"]) == k and m["status"] != "finished") + ")"
+                if k in bound else "not finished")
+            rows.append(f"| mu = {k[0]:g}, theta~ = {k[1]:g} | {fmt(values.get(k)) or 'not finished'} | "
+                        f"{theirs} | {fmt(paper.get(k))} |")
+        lines.append(f"**Comparison row: {label}** ({folder}, Z~ in "
+                     f"{{{', '.join(f'{z:g}' for z in ozs)}}})\n\n" + "\n".join(rows) + "\n")
     pmus = sorted({k[0] for k in paper})
     pthetas = sorted({k[1] for k in paper}, reverse=True)
     lines.append(markdown_table(paper, pmus, pthetas, "The paper's Table 1"))

@@ -8,6 +8,9 @@
 #    docs/results/table1_runs and table1_extended.sweep.json (theta~ out to
 #    the flow's own -0.17 and past it, 120 members) into
 #    docs/results/table1_extended_runs, N members at a time (default 2);
+#    and, for one comparison row, the best cell of the paper (mu = 5,
+#    theta~ = -0.07, every Z~) with the paper's literal rest-density walls,
+#    relaxed with them (table1_rest_walls.sweep.json);
 # 3. writes docs/results/table1.md and table1_extended.md with their figures
 #    (tools/table1.py).
 # Stopped (Ctrl-C) or cut off, the same command goes on where it was: the
@@ -36,13 +39,23 @@ if [ ! -f "$relaxed" ]; then
   "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
     --out runs/surfing_relaxed --quiet
 fi
-sha=$(sha256sum "$relaxed" | cut -d' ' -f1)
+relax_rest_walls() {  # the paper's literal walls (rest density, no backstop), for one comparison row
+  [ -f runs/surfing_relaxed_rest_walls/final.checkpoint ] && return
+  echo "table1: relaxing the scene with rest-density walls (runs/surfing_relaxed_rest_walls)"
+  "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
+    --set '/fluid/wall_density="rest"' --set /fluid/no_penetration=false \
+    --out runs/surfing_relaxed_rest_walls --quiet
+}
 
 sweep() {  # sweep NAME: scenes/surfing/NAME.sweep.json into docs/results/NAME_runs
   local name=$1 out=docs/results/$1_runs
+  local from=runs/surfing_relaxed/final.checkpoint
+  [ "$name" = table1_rest_walls ] && from=runs/surfing_relaxed_rest_walls/final.checkpoint
+  local sha
+  sha=$(sha256sum "$from" | cut -d' ' -f1)
   mkdir -p "$out"
   if [ -f "$out/relaxed.sha256" ] && [ "$(cat "$out/relaxed.sha256")" != "$sha" ]; then
-    echo "tools/table1.sh: $relaxed (SHA-256 $sha) is not the relaxed state the members in $out" \
+    echo "tools/table1.sh: $from (SHA-256 $sha) is not the relaxed state the members in $out" \
          "started from ($(cat "$out/relaxed.sha256")); expected the same state: relax with the same" \
          "build, or move $out away to start the sweep again" >&2
     exit 1
@@ -55,11 +68,15 @@ sweep() {  # sweep NAME: scenes/surfing/NAME.sweep.json into docs/results/NAME_r
   [ "$rc" -le 1 ] || exit "$rc"
 }
 [ "$only" = extended ] || sweep table1
+if [ "$only" != table1 ] && [ "$only" != extended ]; then relax_rest_walls; sweep table1_rest_walls; fi
 [ "$only" = table1 ] || sweep table1_extended
 
 command="tools/table1.sh --jobs $jobs"
+compare=()
+[ -f docs/results/table1_rest_walls_runs/sweep.json ] &&
+  compare=(--compare "rest-density walls (the paper's literal walls)=docs/results/table1_rest_walls_runs")
 [ "$only" = extended ] ||
-  /usr/bin/python3 tools/table1.py docs/results/table1_runs --out docs/results/table1.md --command "$command"
+  /usr/bin/python3 tools/table1.py docs/results/table1_runs --out docs/results/table1.md --command "$command" "${compare[@]}"
 [ "$only" = table1 ] ||
   /usr/bin/python3 tools/table1.py docs/results/table1_runs docs/results/table1_extended_runs \
     --out docs/results/table1_extended.md --command "$command"
