@@ -20,6 +20,13 @@ add_subdirectory(input)
 # poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.
 add_test(NAME tools.linearised_surfer_eigenvalues
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/linearised_surfer.py --check)
+# The plant identification of issue 17: known constants of eq. (2) come back
+# within 1% from noisy series made with them.
+add_test(NAME tools.identify_surfer_recovers_known_plant
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/identify_surfer_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/identify_surfer)
+set_tests_properties(tools.identify_surfer_recovers_known_plant PROPERTIES
+  PASS_REGULAR_EXPRESSION "identify_surfer: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of

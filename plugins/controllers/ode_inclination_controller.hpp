@@ -33,6 +33,13 @@ class OdeInclinationController final : public Controller {
     double a() const { return a_; }
     double b() const { return b_; }
     double c() const { return c_; }
+    // For controllers built on this one (integral_inclination): the gains
+    // given outright instead of from mu and the poles, and theta~ moved
+    // while it runs. The type ode_inclination itself never calls them.
+    void set_gains(double a, double b, double c) { a_ = a, b_ = b, c_ = c; }
+    void set_target_theta(double theta) { target_theta_ = theta; }
+    double target_theta() const { return target_theta_; }
+    double target_z() const { return target_z_; }
 
   private:
     SurferFeet feet_;

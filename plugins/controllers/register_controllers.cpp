@@ -1,7 +1,9 @@
 #include "fixed_force_controller.hpp"
+#include "integral_inclination_controller.hpp"
 #include "ode_inclination_controller.hpp"
 
 SWELL_PLUGIN("controllers", "1.0") {
     registrar.add<swell::plugins::OdeInclinationController>();
+    registrar.add<swell::plugins::IntegralInclinationController>();
     registrar.add<swell::plugins::FixedForceController>();
 }

@@ -143,3 +143,109 @@ TEST(FixedForces, GiveConstantSharesAlongTheChosenDirection) {
 TEST(FixedForces, RefuseAZeroDirection) {
     EXPECT_THROW(make({{"type", "none"}}, Eigen::Vector3d::Zero()), swell::InputError);
 }
+
+// --- integral_inclination: the paper's remedy for the shifted stable position.
+
+namespace {
+
+// The paper's linearised plant (eq. 2 with mu_v = mu_z = 0) closed by a
+// controller whose commanded theta the board takes at once: dV/dt = -mu
+// theta - mu0. Returns the final (Z, theta, theta~ or NaN).
+struct Settled {
+    double z, theta, target_theta;
+};
+Settled settle(const Json& spec, double mu, double mu0, double seconds) {
+    auto made = make(spec);
+    double z = -0.27, v = 0, theta = 0;
+    const double dt = 5e-4;
+    for (int k = 0; k * dt < seconds; ++k) {
+        made->controller->update(board(z, v, theta), k * dt, dt);
+        theta = made->controller->report().at("theta");
+        v += dt * (-mu * theta - mu0);
+        z += dt * v;
+    }
+    const auto r = made->controller->report();
+    return {z, theta, r.count("target_theta") ? r.at("target_theta") : std::nan("")};
+}
+
+}  // namespace
+
+TEST(IntegralInclination, WithoutIntegralOrGainsIsTheOdeController) {
+    auto ode = make({{"type", "ode_inclination"}, {"mu", 20.0}, {"target_z", -0.5}});
+    auto integral = make({{"type", "integral_inclination"},
+                          {"mu", 20.0},
+                          {"target_z", -0.5},
+                          {"integral_gain", 0.0}});
+    for (int k = 0; k < 200; ++k) {
+        const auto state = board(-0.3 - 1e-3 * k, 0.1, 0.02 * std::sin(0.1 * k));
+        const auto a = ode->controller->update(state, k * 5e-4, 5e-4);
+        const auto b = integral->controller->update(state, k * 5e-4, 5e-4);
+        ASSERT_EQ(a[0].force, b[0].force);
+        ASSERT_EQ(a[1].force, b[1].force);
+        ASSERT_EQ(ode->controller->report().at("theta"),
+                  integral->controller->report().at("theta"));
+    }
+}
+
+TEST(IntegralInclination, RemovesTheOffsetAFixedThetaLeaves) {
+    // The flow holds the board at theta_eq = -mu0/mu = -0.12; the controller's
+    // theta~ = -0.07. With a fixed theta~ the board settles where
+    // a (Z - Z~) + c (theta_eq - theta~) = 0: Z - Z~ = -c (theta_eq - theta~) / a
+    // = 12 (-0.05) / 3 = -0.2, the paper's "shifted stable position".
+    const double mu = 20, mu0 = 2.4, theta_eq = -mu0 / mu;
+    const Json ode = {
+        {"type", "ode_inclination"}, {"mu", mu}, {"target_z", -0.4}, {"target_theta", -0.07}};
+    const Settled fixed = settle(ode, mu, mu0, 30);
+    const double a = 60 / mu, c = -12;
+    EXPECT_NEAR(fixed.z - -0.4, -c * (theta_eq - -0.07) / a, 1e-6);
+    EXPECT_NEAR(fixed.theta, theta_eq, 1e-6);
+
+    Json integral = ode;
+    integral["type"] = "integral_inclination";
+    integral["integral_gain"] = 0.5;
+    const Settled nudged = settle(integral, mu, mu0, 60);
+    EXPECT_NEAR(nudged.z, -0.4, 1e-4);
+    EXPECT_NEAR(nudged.target_theta, theta_eq, 1e-4);
+}
+
+TEST(IntegralInclination, KeepsThetaTargetInItsBounds) {
+    // theta_eq = -0.3 lies below the lower bound -0.2: theta~ stops there.
+    const Json spec = {{"type", "integral_inclination"},
+                       {"mu", 20.0},
+                       {"target_z", -0.4},
+                       {"integral_gain", 2.0},
+                       {"target_theta_min", -0.2},
+                       {"target_theta_max", 0.0}};
+    EXPECT_DOUBLE_EQ(settle(spec, 20, 6.0, 30).target_theta, -0.2);
+}
+
+TEST(IntegralInclination, GainsGivenOutright) {
+    const Json base = {
+        {"type", "integral_inclination"}, {"gains", {2.0, 3.0, -7.0}}, {"target_z", -0.4},
+        {"target_theta", -0.07},          {"initial_theta", -0.07},    {"integral_gain", 0.0}};
+    EXPECT_NEAR(theta_rate(base, board(-0.3, 0, 0)) / (2 * 0.1), 1.0, 1e-5);
+    EXPECT_NEAR(theta_rate(base, board(-0.4, 0.1, 0)) / (3 * 0.1), 1.0, 1e-5);
+    Json off = base;
+    off["initial_theta"] = 0.03;
+    EXPECT_NEAR(theta_rate(off, board(-0.4, 0, 0)) / (-7 * 0.1), 1.0, 1e-5);
+    Json two = base;
+    two["gains"] = {1.0, 2.0};
+    EXPECT_THROW(make(two), std::exception);
+}
+
+TEST(IntegralInclination, StateRoundTripsWithItsTarget) {
+    const Json spec = {{"type", "integral_inclination"}, {"integral_after", 0.0}};
+    auto a = make(spec);
+    auto b = make(spec);
+    for (int k = 0; k < 50; ++k)
+        a->controller->update(board(-0.3, 0.2, 0.05), k * 5e-4, 5e-4);
+    b->controller->restore_state(a->controller->save_state());
+    EXPECT_EQ(a->controller->report().at("target_theta"),
+              b->controller->report().at("target_theta"));
+    a->controller->update(board(-0.3, 0.2, 0.05), 0.025, 5e-4);
+    b->controller->update(board(-0.3, 0.2, 0.05), 0.025, 5e-4);
+    EXPECT_EQ(a->controller->report().at("theta"), b->controller->report().at("theta"));
+    EXPECT_EQ(a->controller->report().at("target_theta"),
+              b->controller->report().at("target_theta"));
+    EXPECT_NE(a->controller->report().at("target_theta"), -0.07);
+}
