@@ -44,6 +44,7 @@ relax_rest_walls() {  # the paper's literal walls (rest density, no backstop), f
   echo "table1: relaxing the scene with rest-density walls (runs/surfing_relaxed_rest_walls)"
   "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
     --set '/fluid/wall_density="rest"' --set /fluid/no_penetration=false \
+    --set "/probes/surface=$(/usr/bin/python3 tools/plot_jump_arrival.py --gauges)" \
     --out runs/surfing_relaxed_rest_walls --quiet
 }
 

@@ -306,3 +306,26 @@ TEST(DamBreak, Front3dCoarseFollowsMartinMoyce) {
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.15);
     EXPECT_EQ(c.wall_crossings, 0);
 }
+
+// A wave gauge (/probes/surface) over still water reads its surface: the
+// hydrostatic tank's water, 0.2 m deep from y = 0. The scene starts it
+// compressed hydrostatically (/fluid/hydrostatic_surface), m = rho0 dx^2 at
+// a density that grows with depth, so the volume m/rho of the column is its
+// depth less the mean compression, rho0 g H / (2 rho0 c^2) = 2.45e-3 of H: the
+// gauge must read that level, 0.19951 (to the Tait law's second order), at
+// t = 0 and, the whole width's volume being conserved, after 0.5 s; a box
+// over part of the width reads it too, but for the sloshing of the first
+// second (1% of H allowed).
+TEST(WaveGauge, ReadsTheLevelOfStillWater) {
+    auto scene = load("hydrostatic/hydrostatic_2d.json", {"/time/end=0.5"});
+    swell::Simulation s(scene);
+    const swell::Probes::SurfaceGauge whole{{0, 0, 0}, {0.5, 0.3, 0}, 1};
+    const swell::Probes::SurfaceGauge part{{0.1, 0, 0}, {0.3, 0.3, 0}, 1};
+    const double compressed = 0.2 * (1 - 1000 * 9.81 * 0.2 / (2 * 20 * 20 * 1000));
+    EXPECT_NEAR(swell::Probes::surface_height(s, whole), compressed, 2e-5);
+    EXPECT_NEAR(swell::Probes::surface_height(s, part), compressed, 2e-5);
+    while (!s.finished())
+        s.step();
+    EXPECT_NEAR(swell::Probes::surface_height(s, whole), compressed, 2e-4);
+    EXPECT_NEAR(swell::Probes::surface_height(s, part), compressed, 2e-3);
+}
