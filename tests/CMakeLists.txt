@@ -15,6 +15,7 @@ add_subdirectory(rigid)
 add_subdirectory(boundaries)
 add_subdirectory(walls)
 add_subdirectory(input)
+add_subdirectory(sweeps)
 
 # The linearised surfer model (issue 5's tool): mu = mu_actual must give the
 # poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.
