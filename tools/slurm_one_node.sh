@@ -134,6 +134,10 @@ JobAcctGatherType=jobacct_gather/none
 # share the machine by cores, and a job asking no memory is not refused.
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
+# Start a batch job as soon as it can run: by default slurmctld may wait 3 s
+# to gather submissions, which made each array-then-collect round of the
+# test take 7-9 s instead of 1-3.
+SchedulerParameters=batch_sched_delay=0
 # No slurmdbd: sacct then has nothing to read; a finished job's state stays
 # in 'scontrol show job' for MinJobAge seconds, which is where the tests look.
 AccountingStorageType=accounting_storage/none

@@ -14,12 +14,17 @@
 #      absolute path), collect.sbatch and submit.sh;
 #   3. submit.sh is run (sbatch) and both jobs are waited for;
 #   4. every member folder equals the reference's byte for byte, apart from
-#      the timing content named at compare_folders below; sweep.json, written
+#      the timing content named above mask_timing below; sweep.json, written
 #      by the collect job, lists each member's status; the collect job ran and
 #      exited 0 (1 for the failing sweep, whose failed member does not stop
 #      the others and whose error the collect step prints);
 #   5. submit.sh once more: every member is skipped (its files untouched) and
-#      the collect job exits 0 again.
+#      the collect job exits 0 again;
+#   6. a longer member cancelled (scancel) while it runs says "interrupted",
+#      and submit.sh once more resumes it to the plain sweep's files.
+#
+# Each wait for jobs gives up after $SWELL_SLURM_TEST_JOB_TIMEOUT seconds
+# (default 300) and prints the queue.
 #
 # Where no cluster can be had (Slurm not installed, not root, the daemons do
 # not start), the test says so loudly and runs the generated scripts itself:
@@ -50,7 +55,7 @@ cat >good.json <<EOF
              {"name": "faster_sound", "set": {"/time/end": 0.03, "/fluid/eos/c": 25}},
              {"name": "longer", "set": {"/time/end": 0.04}}]}
 EOF
-# The middle member's time step is six times the stability limit: its run
+# The middle member's time step is over six times the stability limit: its run
 # stops at step 6 with "run stopped at step ..." (exit 1), at run time, after
 # every member's scene was found valid.
 cat >failing.json <<EOF
@@ -65,7 +70,7 @@ failing_members=(ok_a blows_up ok_c)
 
 # --- The scheduler, or the fallback ----------------------------------------------
 eval "$("$tool" env)"
-mode=fallback why="" started_here=0
+mode=fallback why=""
 if [ "${SWELL_SLURM_TEST_FALLBACK:-0}" = 1 ]; then
   why="SWELL_SLURM_TEST_FALLBACK=1 asks for the fallback"
 elif ! command -v sbatch >/dev/null || ! command -v slurmctld >/dev/null; then
@@ -73,7 +78,7 @@ elif ! command -v sbatch >/dev/null || ! command -v slurmctld >/dev/null; then
 elif "$tool" status >cluster_status.txt 2>&1; then
   mode=slurm
 elif "$tool" start >cluster_start.txt 2>&1; then
-  mode=slurm started_here=1
+  mode=slurm
   trap '"$tool" stop >/dev/null 2>&1' EXIT
 else
   why="tools/slurm_one_node.sh start failed:
@@ -193,11 +198,9 @@ job_field() {  # FIELD: from one line of `scontrol -o show job`, on stdin
   tr ' ' '\n' | sed -n "s/^$1=//p" | head -n 1
 }
 
-# Submits FOLDER/slurm/submit.sh and waits for its jobs; writes
-# FOLDER.tasks (task exit codes, "k rc" per line) and FOLDER.collect.out and
-# FOLDER.collect.rc (the collect step's output and exit code).
-submit_and_wait() {  # FOLDER N
-  local dir=$work/$1 n=$2 array collect deadline k
+# Runs FOLDER/slurm/submit.sh; sets `array` and `collect`, the two jobs' ids.
+submit() {  # FOLDER
+  local dir=$work/$1
   (cd "$work" && bash "$dir/slurm/submit.sh") >"$1.submit.out" 2>&1 ||
     { cat "$1.submit.out"; fail "$dir/slurm/submit.sh failed"; }
   # The ids submit.sh printed that are jobs of this folder's scripts. An
@@ -216,6 +219,13 @@ submit_and_wait() {  # FOLDER N
   [ -n "$array" ] || { cat "$1.submit.out"; fail "submit.sh printed no id of a job array of $dir/slurm/members.sbatch"; }
   [ -n "$collect" ] || { cat "$1.submit.out"; fail "submit.sh printed no id of a job of $dir/slurm/collect.sbatch"; }
   note "$1: job array $array, collect job $collect"
+}
+
+# Waits for the jobs of the last submit; writes FOLDER.tasks (each task's exit
+# code, "k rc" a line), FOLDER.collect.out and FOLDER.collect.rc (the collect
+# job's output and exit code).
+wait_for_jobs() {  # FOLDER N
+  local n=$2 deadline k record
   deadline=$((SECONDS + job_timeout))
   while [ -n "$(squeue -h -j "$array,$collect" -o %i 2>/dev/null)" ]; do
     if [ $SECONDS -ge $deadline ]; then
@@ -238,6 +248,10 @@ submit_and_wait() {  # FOLDER N
   out=$(job_field StdOut <<<"$record") err=$(job_field StdErr <<<"$record")
   { cat "$out" 2>/dev/null; [ "$err" != "$out" ] && cat "$err" 2>/dev/null; } >"$1.collect.out"
   [ "$(job_field JobState <<<"$record")" != CANCELLED ] || fail "the collect job was cancelled (its dependency?)"
+}
+
+submit_and_wait() {  # FOLDER N
+  submit "$1" && wait_for_jobs "$@"
 }
 
 # The same without a scheduler: the scripts' bodies under bash.
@@ -309,11 +323,68 @@ through_slurm failing 3
 compare_folders failing.plain failing "${failing_members[@]}"
 [ "$(statuses failing/sweep.json)" = "$(printf 'ok_a finished\nblows_up failed\nok_c finished')" ] ||
   { cat failing/sweep.json; fail "failing/sweep.json does not list blows_up failed and the others finished"; }
+cmp failing.plain/sweep.json failing/sweep.json || fail "failing/sweep.json differs from the plain sweep's"
 [ "$(cat failing.collect.rc)" = 1 ] || { cat failing.collect.out; fail "the collect step exited $(cat failing.collect.rc), expected 1"; }
 grep -q "blows_up.*run stopped at step 6, t = 0.018 s" failing.collect.out ||
   { cat failing.collect.out; fail "the collect step's output does not list blows_up with its error"; }
 grep -qE "ok_[ac].*(fail|error|run stopped)" failing.collect.out &&
   { cat failing.collect.out; fail "the collect step lists a member that finished as failed"; }
 note "failing sweep: blows_up failed alone, the others equal the plain sweep's, collect exit 1 ($((SECONDS - start)) s)"
+
+# --- Cancelled under Slurm, resumed by submitting again ---------------------------------
+# scancel does what a time limit does (with members.sbatch's --signal, a
+# little earlier): SIGTERM to the task's swell through srun, SIGKILL KillWait
+# seconds later. The member must save its state and say "interrupted"; the
+# array submitted again resumes it, and it ends as the plain sweep's member.
+# Only with a scheduler: without one, the same resume is cli.sweep_interrupt_and_resume.
+if [ $mode = slurm ]; then
+  start=$SECONDS
+  cat >long.json <<EOF
+{"scene": "$scene",
+ "set": {$common, "/output/checkpoint_every_steps": 10},
+ "members": [{"name": "long", "set": {"/time/end": 0.6}}]}
+EOF
+  "$swell" sweep long.json --out "$work/long" --quiet 2>long.plain.err || { cat long.plain.err; fail "the plain long sweep failed"; }
+  mv long long.plain
+  status=""
+  for try in 1 2 3; do
+    rm -rf long
+    "$swell" sweep long.json --slurm --out "$work/long" --threads 1 >long.generate.out 2>&1 ||
+      { cat long.generate.out; fail "swell sweep --slurm failed for the long sweep"; }
+    submit long
+    # Cancelled as soon as it has a rolling checkpoint (10 steps in; it runs 1200).
+    deadline=$((SECONDS + job_timeout))
+    until compgen -G "long/long/rolling_*.checkpoint" >/dev/null || [ -e long/long/summary.json ]; do
+      [ $SECONDS -lt $deadline ] || { squeue; fail "the long member wrote no rolling checkpoint in ${job_timeout} s"; }
+      sleep 0.01
+    done
+    scancel "$array" || fail "scancel $array failed"
+    wait_for_jobs long 1
+    status=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["status"])' long/long/summary.json 2>/dev/null)
+    [ "$status" = interrupted ] && break
+    note "try $try: the long member was '${status:-without a summary}' when scancel reached it"
+  done
+  [ "$status" = interrupted ] || fail "three tries, and the long member was never interrupted by scancel"
+  grep -q '"interrupted_by": "SIGTERM"' long/long/summary.json || fail "long/long/summary.json does not name SIGTERM"
+  compgen -G "long/long/rolling_*.checkpoint" >/dev/null || fail "the cancelled member left no rolling checkpoint"
+  [ "$(statuses long/sweep.json)" = "long interrupted" ] || { cat long/sweep.json; fail "long/sweep.json does not list the member interrupted"; }
+  [ "$(cat long.collect.rc)" = 1 ] || { cat long.collect.out; fail "after the cancel, the collect step exited $(cat long.collect.rc), expected 1"; }
+  grep -q "^long: interrupted" long.collect.out || { cat long.collect.out; fail "the collect step does not list the member interrupted"; }
+  submit_and_wait long 1
+  [ "$(cat long.tasks)" = "0 0" ] || fail "submitted again, the long member's task exited $(cut -d' ' -f2 long.tasks)"
+  grep -q "member 'long' (1/1): resuming its run" long/sweep_log.txt || { cat long/sweep_log.txt; fail "submitted again, the long member was not resumed"; }
+  [ "$(statuses long/sweep.json)" = "long finished" ] || { cat long/sweep.json; fail "resumed, long/sweep.json does not list the member finished"; }
+  [ "$(cat long.collect.rc)" = 0 ] || { cat long.collect.out; fail "resumed, the collect step exited $(cat long.collect.rc)"; }
+  # A resumed run's log and summary tell of the resumption (and its summary
+  # counts this run's steps): every other file must be the plain sweep's.
+  diff <(cd long.plain/long && find . -type f -printf '%P\n' | sort) <(cd long/long && find . -type f -printf '%P\n' | sort) ||
+    fail "the resumed member holds other files than the plain sweep's (< plain, > resumed)"
+  while read -r f; do
+    cmp "long.plain/long/$f" "long/long/$f" || fail "long/long/$f of the resumed member differs from the plain sweep's"
+  done < <(cd long.plain/long && find . -type f ! -name log.txt ! -name summary.json -printf '%P\n')
+  note "long sweep: cancelled, interrupted by SIGTERM, resumed when submitted again, equal to the plain sweep's ($((SECONDS - start)) s)"
+else
+  note "no scheduler: the cancel-and-resume part is skipped (cli.sweep_interrupt_and_resume covers resuming)"
+fi
 
 echo "slurm sweep ($mode): ok"
