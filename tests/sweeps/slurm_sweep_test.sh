@@ -70,6 +70,10 @@ failing_members=(ok_a blows_up ok_c)
 
 # --- The scheduler, or the fallback ----------------------------------------------
 eval "$("$tool" env)"
+# One such test at a time per cluster (two builds' ctest at once): one would
+# stop the cluster it started while the other's jobs run.
+cluster_dir=$(dirname "$SLURM_CONF")
+mkdir -p "$cluster_dir" && exec 9>"$cluster_dir/test.lock" && flock -w 900 9 || fail "cannot lock $cluster_dir/test.lock (another slurm test holds it?)"
 mode=fallback why=""
 if [ "${SWELL_SLURM_TEST_FALLBACK:-0}" = 1 ]; then
   why="SWELL_SLURM_TEST_FALLBACK=1 asks for the fallback"
@@ -77,7 +81,7 @@ elif ! command -v sbatch >/dev/null || ! command -v slurmctld >/dev/null; then
   why="Slurm is not installed (tools/slurm_one_node.sh install)"
 elif "$tool" status >cluster_status.txt 2>&1; then
   mode=slurm
-elif "$tool" start >cluster_start.txt 2>&1; then
+elif "$tool" start >cluster_start.txt 2>&1 9>&-; then  # the daemons must not hold the lock
   mode=slurm
   trap '"$tool" stop >/dev/null 2>&1' EXIT
 else
