@@ -24,6 +24,7 @@ std::string quoted(const std::string& s) {
 
 SlurmScripts write_slurm_scripts(const SweepSpec& spec, const SweepOptions& options,
                                  const fs::path& swell_executable) {
+    check_sweep(spec, options);  // before a script is written whose every task would fail
     const fs::path folder = fs::absolute(sweep_folder(spec, options)).lexically_normal();
     const fs::path scripts = folder / "slurm";
     const fs::path logs = folder / "logs";
@@ -60,9 +61,9 @@ SlurmScripts write_slurm_scripts(const SweepSpec& spec, const SweepOptions& opti
         "#SBATCH --cpus-per-task=" +
         std::to_string(threads) +
         "\n"
-        "#SBATCH --output=" +
+        "#SBATCH --output=\"" +
         (logs / "slurm_%A_%a.txt").string() +
-        "\n"
+        "\"\n"
         // SIGTERM well before the time limit would SIGKILL: the member then
         // writes its checkpoint and a resubmitted array resumes it.
         "#SBATCH --signal=TERM@120\n"
@@ -86,9 +87,9 @@ SlurmScripts write_slurm_scripts(const SweepSpec& spec, const SweepOptions& opti
         "-collect\n"
         "#SBATCH --ntasks=1\n"
         "#SBATCH --cpus-per-task=1\n"
-        "#SBATCH --output=" +
+        "#SBATCH --output=\"" +
         (logs / "slurm_%j_collect.txt").string() +
-        "\n"
+        "\"\n"
         "set -euo pipefail\n" +
         swell + " sweep " + sweep + " --out " + out + " --collect\n";
     std::string submit =

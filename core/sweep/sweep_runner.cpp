@@ -87,8 +87,15 @@ void create_folder(const fs::path& folder) {
 MemberState member_state(const fs::path& folder, const std::string& name) {
     MemberState s{name, "not run", ""};
     const std::optional<std::string> text = read_whole_file(folder / run_folder::summary);
-    if (!text)
+    if (!text) {
+        // Killed (SIGKILL, a node lost) after a rolling checkpoint: the next
+        // call resumes it, so it is not "not run".
+        if (!run_folder::rolling_checkpoints(folder).empty()) {
+            s.status = "interrupted";
+            s.error = "killed without a summary; resumes from its rolling checkpoint";
+        }
         return s;
+    }
     Json summary;
     if (read_input_json(*text, summary) || !summary.is_object() || !summary.contains("status") ||
         !summary["status"].is_string()) {
@@ -380,6 +387,10 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
 }
 
 }  // namespace
+
+void check_sweep(const SweepSpec& spec, const SweepOptions& options) {
+    check_members(spec, sweep_folder(spec, options));
+}
 
 fs::path sweep_folder(const SweepSpec& spec, const SweepOptions& options) {
     return options.out.empty()

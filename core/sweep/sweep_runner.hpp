@@ -66,9 +66,16 @@ SweepResult run_sweep_member(const SweepSpec& spec, std::size_t member,
 
 struct MemberState {
     std::string name;
-    std::string status;  // "finished", "failed", "interrupted", "running", "not run"
-    std::string error;   // the failed run's error, when there is one
+    // "finished", "failed", "interrupted" (also: killed after a rolling
+    // checkpoint, which the next call resumes), "running", "not run"
+    std::string status;
+    std::string error;  // the failed run's error, when there is one
 };
+
+// The checks every way of running makes first (every member's scene loads,
+// the folders already there hold runs of their members): `--slurm` makes
+// them before it writes a script whose every task would fail.
+void check_sweep(const SweepSpec& spec, const SweepOptions& options);
 
 // `--collect`: each member's state from its folder, written to sweep.json.
 std::vector<MemberState> collect_sweep(const SweepSpec& spec, const SweepOptions& options);

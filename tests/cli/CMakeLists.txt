@@ -236,6 +236,9 @@ swell_sweep_test(grid_value_not_a_list "grid_value_not_a_list.json:3:25: /grid/~
 swell_sweep_test(duplicate_name "duplicate_name.json:4:24: /members/1/name: expected each member's name once, found 'a' again$")
 swell_sweep_test(bad_name "bad_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_' and '-', found the string \"../outside\"$")
 swell_sweep_test(member_scene_invalid "member_scene_invalid.json:4:15: /members/1 \\(member 'member_001'\\): --set /time/end: /time/end: expected a number in \\(0, inf\\), found the string \"soon\"")
+# --slurm checks every member before it writes a script whose tasks would fail.
+swell_cli_test(sweep.slurm_checks_members_first 2 "member_scene_invalid.json:4:15: /members/1 \\(member 'member_001'\\): --set /time/end"
+               -- sweep ${sweeps}/broken/member_scene_invalid.json --slurm --out ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_slurm_invalid)
 swell_sweep_test(not_json "not_json.json:3:45: not valid JSON: syntax error while parsing value")
 swell_sweep_test(dotted_name "dotted_name.json:3:24: /members/0/name: expected a folder name of letters, digits, '_' and '-', found the string \"v1.2\"$")
 swell_sweep_test(duplicate_key "duplicate_key.json:3:57: /members/0/set/~1time~1end: expected each key once in an object, found \"/time/end\" again \\(first at 3:37\\)$")

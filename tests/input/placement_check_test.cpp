@@ -11,6 +11,7 @@
 #include "scene/scene_loader.hpp"
 #include "support/refusal.hpp"
 #include "support/scene_files.hpp"
+#include "sweep/sweep_spec.hpp"
 
 namespace {
 
@@ -29,19 +30,45 @@ std::vector<std::string> warnings_of(const std::string& file,
     return ::testing::AssertionFailure() << "'" << text << "' lacks '" << part << "'";
 }
 
+bool is_sweep_file(const std::filesystem::path& p) {
+    const std::string name = p.filename().string();
+    const std::string suffix = ".sweep.json";
+    return name.size() > suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 }  // namespace
 
 TEST(PlacementCheck, TheShippedScenesGiveNoWarning) {
     for (const char* folder : {"scenes", "tests/scenes"})
         for (const auto& entry : std::filesystem::recursive_directory_iterator(
                  SWELL_SOURCE_DIR "/" + std::string(folder))) {
-            if (entry.path().extension() != ".json" ||
+            if (entry.path().extension() != ".json" || is_sweep_file(entry.path()) ||
                 entry.path().parent_path().filename() == "broken")
                 continue;
             const auto file = std::filesystem::relative(entry.path(), SWELL_SOURCE_DIR).string();
             SCOPED_TRACE(file);
             EXPECT_EQ(warnings_of(file, {}), std::vector<std::string>{});
         }
+}
+
+// The shipped sweeps (scenes/**/NAME.sweep.json): every member's scene loads
+// without a warning, so that a sweep of hours does not carry a typo.
+TEST(PlacementCheck, TheShippedSweepsMembersGiveNoWarning) {
+    int sweeps = 0;
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(SWELL_SOURCE_DIR "/scenes")) {
+        if (!is_sweep_file(entry.path()))
+            continue;
+        ++sweeps;
+        const swell::SweepSpec spec = swell::load_sweep(entry.path().string());
+        for (const auto& m : spec.members) {
+            SCOPED_TRACE(m.place);
+            EXPECT_EQ(swell::load_scene(spec.scene.string(), m.overrides).warnings,
+                      std::vector<std::string>{});
+        }
+    }
+    EXPECT_GE(sweeps, 3);  // table1, table1_extended, table1_rest_walls
 }
 
 TEST(PlacementCheck, AFluidBlockOutsideTheDomainIsRefused) {
