@@ -64,7 +64,14 @@ def read_members(folders):
                 row.update(mu=float(c["mu"]), theta=float(c["target_theta"]),
                            z=float(c["target_z"]), end=float(scene["time"]["end"]))
             except (OSError, KeyError, ValueError):
-                row.update(mu=None, theta=None, z=None, end=None)
+                # Not run yet: its controller's values from the sweep's overrides.
+                o = m.get("set", {})
+                key = "/bodies/0/controller/"
+                if all(key + k in o for k in ("mu", "target_theta", "target_z")):
+                    row.update(mu=float(o[key + "mu"]), theta=float(o[key + "target_theta"]),
+                               z=float(o[key + "target_z"]), end=None)
+                else:
+                    row.update(mu=None, theta=None, z=None, end=None)
             try:
                 s = json.loads((path / "summary.json").read_text())
                 row["status"] = s["status"]
@@ -180,10 +187,12 @@ def plots(members, values, mus, thetas, zs, theta6, stem):
     by_key = {(m["mu"], m["theta"], m["z"]): m for m in members if m["mu"] is not None}
 
     # Figure 5: error against Z~.
-    cols = min(5, len(thetas))
+    cols = min(3 if len(thetas) <= 6 else 5, len(thetas))
     rows = (len(thetas) + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.8 * rows), sharey=True,
-                             squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.8 * rows), sharex=True,
+                             sharey=True, squeeze=False)
+    span = max(zs) - min(zs) or 0.1
+    axes[0][0].set_xlim(min(zs) - 0.1 * span, max(zs) + 0.1 * span)
     for i, t in enumerate(thetas):
         ax = axes[i // cols][i % cols]
         for mu in mus:
@@ -317,7 +326,8 @@ def main():
              f"- Members: {done} of {len(placed)} finished; mu in {{{', '.join(f'{x:g}' for x in mus)}}}, "
              f"theta~ in {{{', '.join(f'{x:g}' for x in thetas)}}}, Z~ in {{{', '.join(f'{x:g}' for x in zs)}}}.",
              f"- Window: every member from the relaxed state at t = 1.5 s to t = "
-             f"{sorted({m['end'] for m in placed})[0]:g} s (scenes/surfing/README.md says why it ends there); "
+             f"{sorted({m['end'] for m in placed if m['end'] is not None} or {float('nan')})[0]:g} s "
+             "(scenes/surfing/README.md says why the paper's scene ends at 2.46 s); "
              "each member's error is the mean of |Z - Z~| over every step after release "
              "(summary.json, `bodies/board/mean_abs_tracking_error`), each cell the mean over Z~.",
              f"- Wall time: {wall / 3600:.2f} h of member runs in all"
@@ -337,8 +347,12 @@ def main():
         lines.append(markdown_table(
             bound, mus, thetas, "Every member, a stopped one's error up to its stop "
             "(a lower bound of the window's)"))
-        stopped = [m for m in placed if m["status"] != "finished"]
-        lines.append("<details><summary>Members that did not finish "
+        stopped = [m for m in placed if m["status"] not in ("finished", "not run", "running")]
+        waiting = sum(1 for m in placed if m["status"] in ("not run", "running"))
+        if waiting:
+            lines.append(f"{waiting} member(s) not run yet (or running): the same command goes on "
+                         "with them.\n")
+        lines.append("<details><summary>Members that stopped "
                      f"({len(stopped)})</summary>\n\n| member | mu | theta~ | Z~ | status | stop |\n"
                      "|---|---|---|---|---|---|\n" + "\n".join(
                          f"| {m['sweep']}/{m['name']} | {m['mu']:g} | {m['theta']:g} | {m['z']:g} | "
