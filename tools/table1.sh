@@ -34,6 +34,14 @@ done
 [ -x "$swell" ] || { echo "tools/table1.sh: no $swell; build first (README) or set SWELL" >&2; exit 2; }
 
 relaxed=runs/surfing_relaxed/final.checkpoint
+# The relaxed state the committed members started from travels with them
+# (6 MB gzipped): a session on another CPU, whose rounding differs, goes on
+# from the same state instead of a new one. Remove it to relax afresh.
+kept=docs/results/table1_runs/relaxed_state.checkpoint.gz
+if [ ! -f "$relaxed" ] && [ -f "$kept" ]; then
+  echo "table1: the relaxed state from $kept"
+  mkdir -p runs/surfing_relaxed && gunzip -c "$kept" >"$relaxed"
+fi
 if [ ! -f "$relaxed" ]; then
   echo "table1: relaxing the paper's scene to t = 1.5 (runs/surfing_relaxed)"
   "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
