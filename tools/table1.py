@@ -139,7 +139,7 @@ def fmt(x):
 
 def markdown_table(values, mus, thetas, title, diff=False):
     out = [f"| mu \\ theta~ | " + " | ".join(f"{t:g}" for t in thetas) +
-           ("" if diff else " | C.E. |"),
+           (" |" if diff else " | C.E. |"),
            "|---" * (len(thetas) + (1 if diff else 2)) + "|"]
     for mu in mus:
         row = [values.get((mu, t)) for t in thetas]
