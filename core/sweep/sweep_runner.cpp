@@ -49,8 +49,10 @@ Json overrides_json(const SweepMember& m) {
 // run of its member's scene: a typo in the last member is found before the
 // first has run for hours, and a changed sweep file is not mixed with the
 // runs of the old one. `only` limits the folders checked to one member.
-void check_members(const SweepSpec& spec, const fs::path& folder,
-                   std::optional<std::size_t> only = std::nullopt) {
+// Returns each member's end time (/time/end of its resolved scene).
+std::vector<double> check_members(const SweepSpec& spec, const fs::path& folder,
+                                  std::optional<std::size_t> only = std::nullopt) {
+    std::vector<double> ends;
     if (!spec.from.empty() && !fs::is_regular_file(spec.from))
         throw InputError(spec.file.string() + ": /from: cannot read the checkpoint " +
                          spec.from.string() + ": no such file");
@@ -62,6 +64,7 @@ void check_members(const SweepSpec& spec, const fs::path& folder,
         } catch (const InputError& e) {
             throw InputError(m.place + " (member '" + m.name + "'): " + e.what());
         }
+        ends.push_back(resolved["time"]["end"].get<double>());
         if (only && *only != k)
             continue;
         const fs::path member_folder = folder / m.name;
@@ -75,6 +78,7 @@ void check_members(const SweepSpec& spec, const fs::path& folder,
                              "the folder or choose another --out");
         (void)run_folder::run_status(member_folder);  // a damaged summary is refused now
     }
+    return ends;
 }
 
 void create_folder(const fs::path& folder) {
@@ -137,17 +141,27 @@ void write_index(const SweepSpec& spec, const fs::path& folder,
 
 enum class Outcome { ran, resumed, skipped, skipped_failed, failed, interrupted };
 
+// A member whose summary says finished or failed is not run again (it would
+// fail the same way): the outcome to count, or nullopt when it must run.
+std::optional<Outcome> skipped_before(const SweepSpec& spec, std::size_t k, const fs::path& sweep,
+                                      spdlog::logger& log) {
+    const SweepMember& m = spec.members[k];
+    const auto status = run_folder::run_status(sweep / m.name);
+    if (status != "finished" && status != "failed")
+        return std::nullopt;
+    log.info("member '{}' ({}/{}): {} before, skipped", m.name, k + 1, spec.members.size(),
+             *status);
+    return status == "failed" ? Outcome::skipped_failed : Outcome::skipped;
+}
+
 // One member in this process, by the rules in the header.
 Outcome run_member_here(const SweepSpec& spec, std::size_t k, const fs::path& sweep,
                         const SweepOptions& options, spdlog::logger& log) {
     const SweepMember& m = spec.members[k];
     const fs::path folder = sweep / m.name;
     const std::string position = std::to_string(k + 1) + "/" + std::to_string(spec.members.size());
-    const auto status = run_folder::run_status(folder);
-    if (status == "finished" || status == "failed") {
-        log.info("member '{}' ({}): {} before, skipped", m.name, position, *status);
-        return status == "failed" ? Outcome::skipped_failed : Outcome::skipped;
-    }
+    if (const auto skipped = skipped_before(spec, k, sweep, log))
+        return *skipped;
     RunOptions run;
     run.out = folder;
     run.strict = options.strict;
@@ -270,7 +284,8 @@ class SweepProgress {
 };
 
 SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& options,
-                                   const fs::path& folder, spdlog::logger& log) {
+                                   const fs::path& folder, const std::vector<double>& end,
+                                   spdlog::logger& log) {
     SweepResult result;
     result.folder = folder;
     const int threads = threads_per_member(options);
@@ -280,17 +295,13 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
     create_folder(consoles);
     const fs::path self = this_executable();
 
-    // Each member's start and end time, for the progress line.
-    std::vector<double> start(spec.members.size(), 0), end(spec.members.size(), 0);
+    // Each member's start time (its series' first row), for the progress line.
+    std::vector<double> start(spec.members.size(), 0);
     std::vector<std::size_t> queue;
     std::size_t done = 0;
     for (std::size_t k = 0; k < spec.members.size(); ++k) {
-        const fs::path member = folder / spec.members[k].name;
-        const auto status = run_folder::run_status(member);
-        if (status == "finished" || status == "failed") {
-            log.info("member '{}' ({}/{}): {} before, skipped", spec.members[k].name, k + 1,
-                     spec.members.size(), *status);
-            count(result, status == "failed" ? Outcome::skipped_failed : Outcome::skipped);
+        if (const auto skipped = skipped_before(spec, k, folder, log)) {
+            count(result, *skipped);
             ++done;
             continue;
         }
@@ -303,9 +314,7 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
     SweepProgress progress(spec.members.size(), options.quiet);
     std::size_t next = 0;
     double finished_work = 0;
-    auto scene_times = [&](std::size_t k) {
-        const Json scene = load_scene(spec.scene.string(), spec.members[k].overrides).resolved;
-        end[k] = scene["time"]["end"].get<double>();
+    auto read_start = [&](std::size_t k) {
         start[k] = 0;
         std::ifstream in(folder / spec.members[k].name / "series.csv");
         std::string line;
@@ -373,7 +382,7 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
         double running_work = 0;
         for (const std::size_t k : running) {
             if (start[k] < 0 && fs::exists(folder / spec.members[k].name / "series.csv"))
-                scene_times(k);
+                read_start(k);
             if (start[k] >= 0)
                 running_work += member_fraction(folder / spec.members[k].name, start[k], end[k]);
         }
@@ -401,7 +410,7 @@ fs::path sweep_folder(const SweepSpec& spec, const SweepOptions& options) {
 SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
     SweepResult result;
     result.folder = sweep_folder(spec, options);
-    check_members(spec, result.folder);
+    const std::vector<double> ends = check_members(spec, result.folder);
     create_folder(result.folder);
     auto log = make_run_log("sweep", result.folder / "sweep_log.txt", "sweep: ", /*append=*/true,
                             options.quiet);
@@ -409,7 +418,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options) {
               spec.members.size(), result.folder.string());
 
     if (options.jobs > 1) {
-        result = run_sweep_in_processes(spec, options, result.folder, *log);
+        result = run_sweep_in_processes(spec, options, result.folder, ends, *log);
         log_end(*log, result);
         return result;
     }
