@@ -1,29 +1,12 @@
 #include "integral_inclination_controller.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace swell::plugins {
 
 std::vector<ParameterSpec> IntegralInclinationController::parameters() {
     std::vector<ParameterSpec> p = OdeInclinationController::parameters();
-    p.push_back(number("integral_gain")
-                    .default_value(0.5)
-                    .unit_of("rad/(m s)")
-                    .describe("k_i of d theta~/dt = k_i (Z - Z~); 0 keeps theta~ fixed"));
-    p.push_back(number("integral_after")
-                    .default_value(0.3)
-                    .at_least(0)
-                    .unit_of("s")
-                    .describe("time after release before theta~ starts to move"));
-    p.push_back(number("target_theta_min")
-                    .default_value(-0.4)
-                    .unit_of("rad")
-                    .describe("lower bound of theta~ (anti-windup)"));
-    p.push_back(number("target_theta_max")
-                    .default_value(0.0)
-                    .unit_of("rad")
-                    .describe("upper bound of theta~ (anti-windup)"));
+    TargetInclinationIntegrator::declare(p);
     p.push_back(number_list("gains").optional().describe(
         "[a, b, c] of d theta/dt = a (Z - Z~) + b (V - V~) + c (theta - theta~), instead of "
         "those from mu and the poles (e.g. from tools/identify_surfer.py)"));
@@ -32,17 +15,7 @@ std::vector<ParameterSpec> IntegralInclinationController::parameters() {
 
 IntegralInclinationController::IntegralInclinationController(const Parameters& p,
                                                              const PluginContext& context)
-    : inner_(p, context),
-      integral_gain_(p.number("integral_gain")),
-      integral_after_(p.number("integral_after")),
-      theta_min_(p.number("target_theta_min")),
-      theta_max_(p.number("target_theta_max")) {
-    if (theta_min_ > theta_max_)
-        throw std::invalid_argument("target_theta_min must not exceed target_theta_max");
-    if (inner_.target_theta() < theta_min_ || inner_.target_theta() > theta_max_)
-        throw std::invalid_argument(
-            "target_theta must lie in [target_theta_min, "
-            "target_theta_max]");
+    : inner_(p, context), integrator_(p, inner_.target_theta()) {
     if (p.has("gains")) {
         const std::vector<double> g = p.numbers("gains");
         if (g.size() != 3)
@@ -56,12 +29,8 @@ std::vector<PointForce> IntegralInclinationController::update(const RigidBodySta
     std::vector<PointForce> forces = inner_.update(body, time, dt);
     // The error of this step moves theta~ for the next: the inner ODE has
     // already used this step's theta~.
-    if (controlled_time_ >= integral_after_ && integral_gain_ != 0) {
-        const double error = inner_.report().at("tracking_error");
-        inner_.set_target_theta(std::clamp(inner_.target_theta() + integral_gain_ * error * dt,
-                                           theta_min_, theta_max_));
-    }
-    controlled_time_ += dt;
+    inner_.set_target_theta(
+        integrator_.advance(inner_.target_theta(), inner_.report().at("tracking_error"), dt));
     return forces;
 }
 
@@ -74,13 +43,13 @@ std::map<std::string, double> IntegralInclinationController::report() const {
 Json IntegralInclinationController::save_state() const {
     return {{"inner", inner_.save_state()},
             {"target_theta", inner_.target_theta()},
-            {"controlled_time", controlled_time_}};
+            {"controlled_time", integrator_.controlled_time()}};
 }
 
 void IntegralInclinationController::restore_state(const Json& state) {
     inner_.restore_state(state.at("inner"));
     inner_.set_target_theta(state.at("target_theta").get<double>());
-    controlled_time_ = state.at("controlled_time").get<double>();
+    integrator_.set_controlled_time(state.at("controlled_time").get<double>());
 }
 
 }  // namespace swell::plugins

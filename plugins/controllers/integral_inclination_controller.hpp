@@ -16,6 +16,7 @@
 #pragma once
 
 #include "ode_inclination_controller.hpp"
+#include "target_inclination_integrator.hpp"
 
 namespace swell::plugins {
 
@@ -35,8 +36,7 @@ class IntegralInclinationController final : public Controller {
 
   private:
     OdeInclinationController inner_;
-    double integral_gain_, integral_after_, theta_min_, theta_max_;
-    double controlled_time_ = 0;  // since release
+    TargetInclinationIntegrator integrator_;
 };
 
 }  // namespace swell::plugins

@@ -107,7 +107,9 @@ std::vector<PointForce> OdeInclinationController::update(const RigidBodyState& b
     last_share_ = share;
     // Advance theta over the step with Z and V frozen: the ODE is then linear
     // in theta and has the exact solution theta* + (theta - theta*) e^{c dt}.
-    const double forcing = a_ * (last_z_ - target_z_) + b_ * (last_v_ - target_v_);
+    double forcing = a_ * (last_z_ - target_z_) + b_ * (last_v_ - target_v_);
+    if (d_ != 0)
+        forcing += d_ * (last_observed_ - target_theta_);
     if (c_ != 0) {
         const double fixed_point = target_theta_ - forcing / c_;
         theta_ = fixed_point + (theta_ - fixed_point) * std::exp(c_ * dt);

@@ -33,17 +33,21 @@ class OdeInclinationController final : public Controller {
     double a() const { return a_; }
     double b() const { return b_; }
     double c() const { return c_; }
-    // For controllers built on this one (integral_inclination): the gains
-    // given outright instead of from mu and the poles, and theta~ moved
-    // while it runs. The type ode_inclination itself never calls them.
-    void set_gains(double a, double b, double c) { a_ = a, b_ = b, c_ = c; }
+    // For controllers built on this one (integral_inclination,
+    // lag_compensated_inclination): the gains given outright instead of from
+    // mu and the poles, a fourth gain d on the observed inclination (a term
+    // d (theta^ - theta~) in theta's ODE, for a design that knows theta^
+    // lags theta), and theta~ moved while it runs. The type ode_inclination
+    // itself never calls them.
+    void set_gains(double a, double b, double c, double d = 0) { a_ = a, b_ = b, c_ = c, d_ = d; }
+    double d() const { return d_; }
     void set_target_theta(double theta) { target_theta_ = theta; }
     double target_theta() const { return target_theta_; }
     double target_z() const { return target_z_; }
 
   private:
     SurferFeet feet_;
-    double a_, b_, c_;
+    double a_, b_, c_, d_ = 0;
     double target_z_, target_v_, target_theta_, sigma_, theta_floor_;
     bool clamp_;
     int along_, up_;  // axes: Z = X[along]; theta^ from the body's axis `along` towards `up`

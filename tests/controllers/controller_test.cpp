@@ -1,7 +1,9 @@
 // The controllers against the paper's formulas (section 2.3, eqs. 1-4).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "plugin/plugin_registry.hpp"
@@ -248,4 +250,116 @@ TEST(IntegralInclination, StateRoundTripsWithItsTarget) {
     EXPECT_EQ(a->controller->report().at("target_theta"),
               b->controller->report().at("target_theta"));
     EXPECT_NE(a->controller->report().at("target_theta"), -0.07);
+}
+
+// --- lag_compensated_inclination: the poles placed on the plant with the lag.
+
+namespace {
+
+struct LaggingPlant {
+    double mu = 7.2, mu_v = 0.7, mu_z = -0.2, mu0 = 1.2, tau = 0.16;
+};
+
+// The plant of eq. (2) whose inclination theta^ follows the commanded theta
+// with a first-order lag tau, closed by the controller of `spec`, from rest
+// at Z = -0.27 (where the paper releases the board). Returns the mean
+// |Z - Z~| over `seconds`, and the final Z.
+struct Tracked {
+    double mean_abs_error, z;
+};
+Tracked track(const Json& spec, const LaggingPlant& plant, double seconds) {
+    auto made = make(spec);
+    const double target = spec.value("target_z", -0.4);
+    double z = -0.27, v = 0, observed = 0, sum = 0;
+    const double dt = 5e-4;
+    int steps = 0;
+    for (; steps * dt < seconds; ++steps) {
+        made->controller->update(board(z, v, observed), steps * dt, dt);
+        const double theta = made->controller->report().at("theta");
+        v += dt * (-plant.mu * observed - plant.mu_v * v - plant.mu_z * z - plant.mu0);
+        z += dt * v;
+        observed += dt * (theta - observed) / plant.tau;
+        sum += std::abs(z - target);
+    }
+    return {sum / steps, z};
+}
+
+}  // namespace
+
+TEST(LagCompensatedInclination, PlacesTheAskedPolesOfTheLoopWithTheLagAndTheIntegral) {
+    const LaggingPlant plant;
+    const Json spec = {{"type", "lag_compensated_inclination"},
+                       {"mu", plant.mu},
+                       {"mu_v", plant.mu_v},
+                       {"mu_z", plant.mu_z},
+                       {"lag_time", plant.tau},
+                       {"poles", {-2.0, -3.0, -4.0, -5.0, -8.0}},
+                       {"target_z", -0.4},
+                       {"target_theta", -0.07},
+                       {"initial_theta", -0.07},
+                       {"integral_after", 0.0}};
+    // Each gain from theta's rate with one input off its target by 0.1.
+    const double a = theta_rate(spec, board(-0.3, 0, -0.07)) / 0.1;
+    const double b = theta_rate(spec, board(-0.4, 0.1, -0.07)) / 0.1;
+    const double d = theta_rate(spec, board(-0.4, 0, 0.03)) / 0.1;
+    Json off = spec;
+    off["initial_theta"] = 0.03;
+    const double c = theta_rate(off, board(-0.4, 0, -0.07)) / 0.1;
+    // k_i from theta~'s change over one step 0.1 past Z~.
+    auto made = make(spec);
+    made->controller->update(board(-0.3, 0, -0.07), 0, 1e-3);
+    const double k_i = (made->controller->report().at("target_theta") - -0.07) / (1e-3 * 0.1);
+    // The closed loop on (Z, V, theta^, theta, theta~), linearised about its equilibrium.
+    const double k = 1 / plant.tau;
+    Eigen::Matrix<double, 5, 5> loop;
+    loop << 0, 1, 0, 0, 0,                          //
+        -plant.mu_z, -plant.mu_v, -plant.mu, 0, 0,  //
+        0, 0, -k, k, 0,                             //
+        a, b, d, c, -(c + d),                       //
+        k_i, 0, 0, 0, 0;
+    Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> solver(loop);
+    std::vector<double> real;
+    for (int n = 0; n < 5; ++n) {
+        EXPECT_NEAR(solver.eigenvalues()[n].imag(), 0, 1e-2);
+        real.push_back(solver.eigenvalues()[n].real());
+    }
+    std::sort(real.begin(), real.end());
+    // The rates come from finite steps (1e-7 s for theta, 1e-3 s for theta~,
+    // which is exact for its linear ODE): the poles carry about 1e-5 of it.
+    const double asked[] = {-8, -5, -4, -3, -2};
+    for (int n = 0; n < 5; ++n)
+        EXPECT_NEAR(real[n], asked[n], 2e-3) << "pole " << n;
+}
+
+TEST(LagCompensatedInclination, TracksALaggingBoardBetterThanThePaperDesign) {
+    // The paper's gains (mu = 7.2, poles -3, -4, -5) on a board lagging by
+    // 0.16 s leave a pair at -1.6 +- 3.9i: the board overshoots and rings.
+    // With integral action in both (k_i = 0.5 by hand; placed by the
+    // default poles in the other), each removes the offset theta~ = -0.07
+    // leaves against this plant's theta_eq = -0.18. The linear model gives
+    // 0.041 against 0.023 (tools: the same plant in numpy).
+    const LaggingPlant plant;
+    const Json paper = {{"type", "integral_inclination"},
+                        {"mu", plant.mu},
+                        {"target_z", -0.4},
+                        {"target_theta", -0.07},
+                        {"integral_gain", 0.5}};
+    Json lagging = paper;
+    lagging.erase("integral_gain");  // placed with the fifth pole
+    lagging["type"] = "lag_compensated_inclination";
+    lagging["lag_time"] = plant.tau;
+    lagging["mu_v"] = plant.mu_v;
+    lagging["mu_z"] = plant.mu_z;
+    const Tracked a = track(paper, plant, 8);
+    const Tracked b = track(lagging, plant, 8);
+    EXPECT_LT(b.mean_abs_error, 0.8 * a.mean_abs_error);
+    EXPECT_NEAR(b.z, -0.4, 2e-3);
+}
+
+TEST(LagCompensatedInclination, RefusesOtherThanFiveNegativePoles) {
+    EXPECT_THROW(make({{"type", "lag_compensated_inclination"}, {"poles", {-3.0, -4.0, -5.0}}}),
+                 std::exception);
+    EXPECT_THROW(
+        make({{"type", "lag_compensated_inclination"}, {"poles", {-2.0, -3.0, -4.0, -5.0, 1.0}}}),
+        std::exception);
 }
