@@ -47,8 +47,18 @@ if [ ! -f "$relaxed" ]; then
   "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
     --out runs/surfing_relaxed --quiet
 fi
+complete() {  # complete NAME: every member of docs/results/NAME_runs finished or failed
+  [ -f "docs/results/$1_runs/sweep.json" ] && /usr/bin/python3 -c '
+import json, sys
+members = json.load(open(sys.argv[1]))["members"]
+sys.exit(0 if members and all(m.get("status") in ("finished", "failed") for m in members) else 1)
+' "docs/results/$1_runs/sweep.json"
+}
 relax_rest_walls() {  # the paper's literal walls (rest density, no backstop), for one comparison row
   [ -f runs/surfing_relaxed_rest_walls/final.checkpoint ] && return
+  # A complete comparison row needs no relaxed state (and a new one, relaxed
+  # on another CPU, would not be the one its members started from).
+  complete table1_rest_walls && return
   echo "table1: relaxing the scene with rest-density walls (runs/surfing_relaxed_rest_walls)"
   "$swell" run scenes/surfing/surfing.json --set /time/end=1.5 --set /output/vtk=false \
     --set '/fluid/wall_density="rest"' --set /fluid/no_penetration=false \
@@ -58,6 +68,7 @@ relax_rest_walls() {  # the paper's literal walls (rest density, no backstop), f
 
 sweep() {  # sweep NAME: scenes/surfing/NAME.sweep.json into docs/results/NAME_runs
   local name=$1 out=docs/results/$1_runs
+  if complete "$name"; then echo "table1: $out is complete"; return; fi
   local from=runs/surfing_relaxed/final.checkpoint
   [ "$name" = table1_rest_walls ] && from=runs/surfing_relaxed_rest_walls/final.checkpoint
   local sha
