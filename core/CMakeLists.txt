@@ -38,6 +38,8 @@ add_library(swell_core SHARED
   loop/interruption.cpp
   loop/run_folder.cpp
   loop/runner.cpp
+  loop/run_outputs.cpp
+  loop/run_summary.cpp
   loop/simulation_checkpoint.cpp
   loop/bench.cpp
   checkpoint/checkpoint_file.cpp
