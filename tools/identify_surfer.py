@@ -124,16 +124,41 @@ def fit_lag(series, max_lag):
     dt = float(np.median(np.diff(series[0]["time"])))
     delay = float(np.argmin(best)) * dt
     # First order: theta^(t+w) - theta^(t) = (1/tau) * integral of (theta - theta^).
-    X, y = [], []
+    # And with a static gain and offset, d theta^/dt = (g theta + theta_0 - theta^)/tau:
+    # g < 1 says the feet cannot bring the board all the way to the command.
+    X, X3, y = [], [], []
     for s in series:
         t = s["time"]
         n = max(1, int(round(0.02 / dt)))
         c = cumulative(t, s["theta"] - s["theta_hat"])
+        c_th, c_obs = cumulative(t, s["theta"]), cumulative(t, s["theta_hat"])
         for k in range(len(t) - n):
             X.append([c[k + n] - c[k]])
+            X3.append([c_th[k + n] - c_th[k], -(c_obs[k + n] - c_obs[k]), t[k + n] - t[k]])
             y.append(s["theta_hat"][k + n] - s["theta_hat"][k])
     inv_tau = float(np.linalg.lstsq(np.array(X), np.array(y), rcond=None)[0][0]) if X else np.nan
-    return {"delay_s": delay, "first_order_tau_s": 1.0 / inv_tau if inv_tau else float("inf")}
+    g_over_tau, inv_tau3, off_over_tau = (np.linalg.lstsq(np.array(X3), np.array(y), rcond=None)[0]
+                                          if X3 else (np.nan,) * 3)
+    return {"delay_s": delay, "first_order_tau_s": 1.0 / inv_tau if inv_tau else float("inf"),
+            "with_gain": {"tau_s": float(1 / inv_tau3), "gain": float(g_over_tau / inv_tau3),
+                          "offset_rad": float(off_over_tau / inv_tau3)}}
+
+
+def lag_compensated_gains(plant, tau, poles):
+    """a, b, c, d, k_i of the lag_compensated_inclination controller: the five
+    poles of the loop with the first-order lag tau and the integral on theta~
+    (the same formula as the plugin's place_poles)."""
+    r = np.real(np.poly(poles))
+    mu, mu_v, mu_z = plant["mu"], plant["mu_v"], plant["mu_z"]
+    k = 1 / tau
+    e1 = r[1] - mu_v
+    e0 = r[2] - mu_z - e1 * mu_v
+    b = (r[3] - e1 * mu_z - e0 * mu_v) / (mu * k)
+    a = (r[4] - e0 * mu_z) / (mu * k)
+    c = k - e1
+    d = -e0 / k - c
+    return {"a": float(a), "b": float(b), "c": float(c), "d": float(d),
+            "k_i": float(r[5] / (e0 * mu)), "poles": [float(p) for p in poles], "lag_time": tau}
 
 
 def gains(plant, poles):
@@ -152,6 +177,8 @@ def main():
     parser.add_argument("--window", type=float, default=0.05, help="integration window, s")
     parser.add_argument("--max-lag", type=float, default=0.3, help="longest delay searched, s")
     parser.add_argument("--poles", type=float, nargs=3, default=[-3.0, -4.0, -5.0])
+    parser.add_argument("--lag-poles", type=float, nargs=5, default=[-2.0, -3.0, -4.0, -5.0, -8.0],
+                        help="the five poles for lag_compensated_inclination's gains")
     parser.add_argument("--targets", type=float, nargs="*", default=[-0.6, -0.5, -0.4, -0.3, -0.2],
                         help="Z~ at which to give the equilibrium theta")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
@@ -163,6 +190,8 @@ def main():
     v = plant["values"]
     result = {"runs": args.runs, "plant": plant, "lag": lag,
               "gains": gains(v, args.poles),
+              "lag_compensated_gains": lag_compensated_gains(v, lag["first_order_tau_s"],
+                                                             args.lag_poles),
               "equilibrium_theta": {f"{z:g}": -(v["mu_0"] + v["mu_z"] * z) / v["mu"]
                                     for z in args.targets}}
     if args.json:
@@ -175,8 +204,15 @@ def main():
     print(f"  R^2 = {plant['r2']:.4f}, residual rms of delta V = {plant['residual_rms_delta_v']:.3g} m/s")
     print(f"lag of theta^ behind theta: delay {lag['delay_s']:.3g} s, first-order tau "
           f"{lag['first_order_tau_s']:.3g} s")
+    w = lag["with_gain"]
+    print(f"  with a gain: d theta^/dt = ({w['gain']:.3g} theta + {w['offset_rad']:.3g} - theta^) / "
+          f"{w['tau_s']:.3g} s")
     g = result["gains"]
     print(f"gains for poles {g['poles']}: a = {g['a']:.4g}, b = {g['b']:.4g}, c = {g['c']:.4g}")
+    g = result["lag_compensated_gains"]
+    print(f"lag_compensated_inclination for poles {g['poles']}, lag_time {g['lag_time']:.3g}: "
+          f"a = {g['a']:.4g}, b = {g['b']:.4g}, c = {g['c']:.4g}, d = {g['d']:.4g}, "
+          f"k_i = {g['k_i']:.4g}")
     print("equilibrium theta at Z~: " + ", ".join(
         f"{z}: {t:.3f}" for z, t in result["equilibrium_theta"].items()))
 
