@@ -275,14 +275,19 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
     const std::vector<std::string> dofs =
         dim == 3 ? std::vector<std::string>{"x", "y", "z", "rx", "ry", "rz"}
                  : std::vector<std::string>{"x", "y", "rz"};
-    for (std::size_t k = 0; k < spec["hold_free"].size(); ++k) {
-        const std::string dof = spec["hold_free"][k].get<std::string>();
-        if (std::find(dofs.begin(), dofs.end(), dof) == dofs.end())
-            scene.source.fail(pointer + "/hold_free/" + std::to_string(k),
-                              "expected one of " + Json(dofs).dump() + ", found \"" + dof + "\"");
-        const bool rotation = dof.size() == 2;
-        (rotation ? body.hold_free_rotation : body.hold_free_translation)[dof.back() - 'x'] = true;
-    }
+    auto read_dofs = [&](const char* key, std::array<bool, 3>& translation,
+                         std::array<bool, 3>& rotation) {
+        for (std::size_t k = 0; k < spec[key].size(); ++k) {
+            const std::string dof = spec[key][k].get<std::string>();
+            if (std::find(dofs.begin(), dofs.end(), dof) == dofs.end())
+                scene.source.fail(
+                    pointer + "/" + key + "/" + std::to_string(k),
+                    "expected one of " + Json(dofs).dump() + ", found \"" + dof + "\"");
+            (dof.size() == 2 ? rotation : translation)[dof.back() - 'x'] = true;
+        }
+    };
+    read_dofs("hold_free", body.hold_free_translation, body.hold_free_rotation);
+    read_dofs("locked", body.locked_translation, body.locked_rotation);
     body.volume_correction = spec["volume_correction"].get<bool>();
     body.contact_period_steps = spec["contact_period_steps"].get<double>();
     body.contact_damping_ratio = spec["contact_damping_ratio"].get<double>();

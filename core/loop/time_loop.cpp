@@ -217,13 +217,13 @@ void Simulation::integrate_bodies() {
         orientation[k] = b.state.orientation;
         if (!b.moves_at(time_))
             continue;  // held: points stay put with zero velocity
-        const bool partly_held = !b.free_at(time_);
+        const bool partly_held = b.partly_held_at(time_);
         RigidLoads loads = b.total_loads;
         if (partly_held)  // held directions feel nothing (the hold takes it up)
             for (int d = 0; d < 3; ++d) {
-                if (!b.hold_free_translation[d])
+                if (!b.translates_at(time_, d))
                     loads.force[d] = 0;
-                if (!b.hold_free_rotation[d])
+                if (!b.turns_at(time_, d))
                     loads.torque[d] = 0;
             }
         // Loads that are not finite come from the fluid (the controller's
@@ -261,19 +261,19 @@ void Simulation::integrate_bodies() {
 void Simulation::hold_in_place(RigidBody& b) {
     RigidBodyState& s = b.state;
     for (int d = 0; d < 3; ++d)
-        if (!b.hold_free_translation[d]) {
+        if (!b.translates_at(time_, d)) {
             s.position[d] = b.held_position[d];
             s.velocity[d] = s.velocity_half[d] = 0;
         }
     Eigen::Vector3d w = s.angular_velocity;
     for (int d = 0; d < 3; ++d)
-        if (!b.hold_free_rotation[d])
+        if (!b.turns_at(time_, d))
             w[d] = 0;
     s.angular_velocity = w;
     // Body-frame half-step angular velocity, projected the same way in the space frame.
     Eigen::Vector3d w_half = s.orientation * s.angular_velocity_body_half;
     for (int d = 0; d < 3; ++d)
-        if (!b.hold_free_rotation[d])
+        if (!b.turns_at(time_, d))
             w_half[d] = 0;
     s.angular_velocity_body_half = s.orientation.transpose() * w_half;
 }

@@ -55,15 +55,30 @@ struct RigidBody {
     std::array<bool, 3> hold_free_rotation{false, false, false};
     Eigen::Vector3d held_position = Eigen::Vector3d::Zero();
 
-    // Whether the body is released at `time` (free in every way, controlled).
+    // What stays held for the whole run (/bodies/N/locked), after the release too.
+    std::array<bool, 3> locked_translation{false, false, false};
+    std::array<bool, 3> locked_rotation{false, false, false};
+
+    // Whether the body is released at `time` (controlled, free but for what is locked).
     bool free_at(double time) const { return time >= hold_until; }
-    // Whether it moves at all at `time` (released, or held with something free);
-    // if not, its points are walls at rest.
-    bool moves_at(double time) const {
-        if (free_at(time))
-            return true;
+    // Whether it may move along / turn about scene axis d at `time`.
+    bool translates_at(double time, int d) const {
+        return !locked_translation[d] && (free_at(time) || hold_free_translation[d]);
+    }
+    bool turns_at(double time, int d) const {
+        return !locked_rotation[d] && (free_at(time) || hold_free_rotation[d]);
+    }
+    // Whether something is held at `time` (before the release, or locked).
+    bool partly_held_at(double time) const {
         for (int d = 0; d < 3; ++d)
-            if (hold_free_translation[d] || hold_free_rotation[d])
+            if (!translates_at(time, d) || !turns_at(time, d))
+                return true;
+        return false;
+    }
+    // Whether it moves at all at `time`; if not, its points are walls at rest.
+    bool moves_at(double time) const {
+        for (int d = 0; d < 3; ++d)
+            if (translates_at(time, d) || turns_at(time, d))
                 return true;
         return false;
     }

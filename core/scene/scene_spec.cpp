@@ -174,6 +174,13 @@ std::vector<ParameterSpec> make_scene_members() {
                               "[\"y\", \"rx\"] lets a board float up and pitch during a "
                               "relaxation while it may not drift; default: nothing (fixed); "
                               "the controller starts at hold_until either way"),
+                string_list("locked")
+                    .default_value(Json::array())
+                    .describe("what stays held for the whole run, after hold_until too: any of "
+                              "x, y, z, rx, ry, rz; e.g. [\"x\", \"ry\", \"rz\"] keeps a "
+                              "surfboard from drifting and yawing across a periodic channel "
+                              "(the steering a surfer does and the paper's planar controller "
+                              "leaves out); default: nothing"),
                 plugin("integrator", "rigid_integrator")
                     .default_value(Json{{"type", "omelyan_leapfrog"}})
                     .describe("how the body is advanced"),

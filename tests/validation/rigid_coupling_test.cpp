@@ -124,3 +124,23 @@ TEST(PartlyHeldBody, MovesOnlyAlongItsFreeDirections) {
     EXPECT_LT(simulation.bodies()[0].state.position[1], start[1] - 0.01);
     EXPECT_TRUE(turned_after_release);  // off centre in the tank: the waves move it once free
 }
+
+// A locked body (/bodies/N/locked) stays held along what is locked after the
+// release too: the same off-centre box, released at t = 0.1 with x and its
+// rotation locked, falls onto the water and is caught, but keeps its x and
+// its orientation exactly, where the free box above was moved and turned.
+TEST(LockedBody, StaysHeldAlongWhatIsLockedAfterTheRelease) {
+    auto scene = load("scenes/floating_box/floating_box_2d.json",
+                      {"/bodies/0/hold_until=0.1", "/bodies/0/locked=[\"x\", \"rz\"]",
+                       "/bodies/0/boxes=[{\"min\": [0.3, 0.32], \"max\": [0.5, 0.42]}]",
+                       "/time/end=0.4", "/output/vtk=false"});
+    swell::Simulation simulation(scene);
+    const Eigen::Vector3d start = simulation.bodies()[0].state.position;
+    while (!simulation.finished()) {
+        simulation.step();
+        const auto& b = simulation.bodies()[0];
+        ASSERT_EQ(b.state.position[0], start[0]) << "t = " << simulation.time();
+        ASSERT_EQ(b.state.orientation, Eigen::Matrix3d::Identity()) << "t = " << simulation.time();
+    }
+    EXPECT_LT(simulation.bodies()[0].state.position[1], start[1] - 0.01);
+}
