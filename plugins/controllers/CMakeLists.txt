@@ -1,3 +1,3 @@
 swell_add_plugin(controllers
-  SOURCES surfer_feet.cpp ode_inclination_controller.cpp integral_inclination_controller.cpp target_inclination_integrator.cpp lag_compensated_inclination_controller.cpp fixed_force_controller.cpp register_controllers.cpp
+  SOURCES surfer_feet.cpp ode_inclination_controller.cpp integral_inclination_controller.cpp target_inclination_integrator.cpp inclination_with_integral.cpp lag_compensated_inclination_controller.cpp fixed_force_controller.cpp register_controllers.cpp
   PROVIDES controller:ode_inclination controller:integral_inclination controller:lag_compensated_inclination controller:none)

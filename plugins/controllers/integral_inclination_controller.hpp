@@ -15,12 +15,11 @@
 // -z), a board past Z~ (Z > Z~) needs a larger theta~.
 #pragma once
 
-#include "ode_inclination_controller.hpp"
-#include "target_inclination_integrator.hpp"
+#include "inclination_with_integral.hpp"
 
 namespace swell::plugins {
 
-class IntegralInclinationController final : public Controller {
+class IntegralInclinationController final : public InclinationWithIntegral {
   public:
     static constexpr const char* type_name = "integral_inclination";
     static constexpr const char* summary =
@@ -28,15 +27,6 @@ class IntegralInclinationController final : public Controller {
         "the shifted stable position), optional gains [a, b, c]";
     static std::vector<ParameterSpec> parameters();
     IntegralInclinationController(const Parameters& p, const PluginContext& context);
-
-    std::vector<PointForce> update(const RigidBodyState& body, double time, double dt) override;
-    std::map<std::string, double> report() const override;
-    Json save_state() const override;
-    void restore_state(const Json& state) override;
-
-  private:
-    OdeInclinationController inner_;
-    TargetInclinationIntegrator integrator_;
 };
 
 }  // namespace swell::plugins

@@ -82,36 +82,11 @@ LagCompensatedInclinationController::Gains LagCompensatedInclinationController::
 
 LagCompensatedInclinationController::LagCompensatedInclinationController(
     const Parameters& p, const PluginContext& context)
-    : inner_(inner_controller(p, context)),
-      gains_(designed_gains(p)),
-      integrator_(p, inner_.target_theta(), gains_.k_i) {
+    : InclinationWithIntegral(
+          inner_controller(p, context),
+          TargetInclinationIntegrator(p, p.number("target_theta"), designed_gains(p).k_i)),
+      gains_(designed_gains(p)) {
     inner_.set_gains(gains_.a, gains_.b, gains_.c, gains_.d);
-}
-
-std::vector<PointForce> LagCompensatedInclinationController::update(const RigidBodyState& body,
-                                                                    double time, double dt) {
-    std::vector<PointForce> forces = inner_.update(body, time, dt);
-    inner_.set_target_theta(
-        integrator_.advance(inner_.target_theta(), inner_.report().at("tracking_error"), dt));
-    return forces;
-}
-
-std::map<std::string, double> LagCompensatedInclinationController::report() const {
-    std::map<std::string, double> r = inner_.report();
-    r["target_theta"] = inner_.target_theta();
-    return r;
-}
-
-Json LagCompensatedInclinationController::save_state() const {
-    return {{"inner", inner_.save_state()},
-            {"target_theta", inner_.target_theta()},
-            {"controlled_time", integrator_.controlled_time()}};
-}
-
-void LagCompensatedInclinationController::restore_state(const Json& state) {
-    inner_.restore_state(state.at("inner"));
-    inner_.set_target_theta(state.at("target_theta").get<double>());
-    integrator_.set_controlled_time(state.at("controlled_time").get<double>());
 }
 
 }  // namespace swell::plugins

@@ -5,7 +5,8 @@
 // water holds), identified as a first-order lag
 //   d theta^/dt = (theta - theta^) / tau
 // (tools/identify_surfer.py; docs/results/controllers.md). With tau = 0.16 s
-// the paper's gains leave a lightly damped pair (-1.3 +- 4.9i at mu = 7.2).
+// the paper's gains (mu = 5) on a plant with mu = 7.2 leave a lightly damped
+// pair, -1.3 +- 4.9i.
 // This controller places all five poles of the loop with the lag and with
 // integral action on theta~, using a fourth gain on the observed inclination:
 //   theta'  = a (Z - Z~) + b (V - V~) + c (theta - theta~) + d (theta^ - theta~),
@@ -22,12 +23,11 @@
 
 #include <array>
 
-#include "ode_inclination_controller.hpp"
-#include "target_inclination_integrator.hpp"
+#include "inclination_with_integral.hpp"
 
 namespace swell::plugins {
 
-class LagCompensatedInclinationController final : public Controller {
+class LagCompensatedInclinationController final : public InclinationWithIntegral {
   public:
     static constexpr const char* type_name = "lag_compensated_inclination";
     static constexpr const char* summary =
@@ -35,11 +35,6 @@ class LagCompensatedInclinationController final : public Controller {
         "theta, integral action on theta~ included";
     static std::vector<ParameterSpec> parameters();
     LagCompensatedInclinationController(const Parameters& p, const PluginContext& context);
-
-    std::vector<PointForce> update(const RigidBodyState& body, double time, double dt) override;
-    std::map<std::string, double> report() const override;
-    Json save_state() const override;
-    void restore_state(const Json& state) override;
 
     struct Gains {
         double a, b, c, d, k_i;
@@ -52,9 +47,7 @@ class LagCompensatedInclinationController final : public Controller {
 
   private:
     static Gains designed_gains(const Parameters& p);
-    OdeInclinationController inner_;
     Gains gains_;
-    TargetInclinationIntegrator integrator_;
 };
 
 }  // namespace swell::plugins
