@@ -3,6 +3,7 @@
 // of the open boundaries over a whole run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -92,4 +93,40 @@ TEST(Surfing, QuickVariantRunsWithTheControllerAndThePointBalanceCloses) {
     std::printf("quick surfing: mean |Z - Z~| = %.4f over %lld controlled steps\n",
                 board.tracking_error_sum / static_cast<double>(board.tracking_steps),
                 board.tracking_steps);
+}
+
+// The quick steady wave (issue 17) as the README's first command runs it:
+// the drain holds the level behind the face, so the fluid count stays
+// within 2% from 0.5 s after the release on, plus the one layer of points
+// the inflow admits at a time (0.6 x 0.18 / 0.03^2 = 120 points, 1.5% of
+// this coarse scene's count; the paper's set-up gains water until its jump
+// drowns the inflow), and the best of our controllers
+// (integral_inclination, theta~ from -0.17) holds the board: mean |Z - Z~|
+// over the whole 3 s under control, the approach from Z = -0.27 included,
+// below 0.05 (measured 0.033 on the development machine; the paper's
+// controller on the same wave 0.053, docs/results/controllers.md).
+TEST(SteadyWave, QuickSceneHoldsItsWaterAndTheBestControllerHoldsTheBoard) {
+    auto scene = load("scenes/surfing/steady_wave_quick.json", {"/output/vtk=false"});
+    ASSERT_EQ(scene.resolved["bodies"][0]["controller"]["type"], "integral_inclination");
+    swell::Simulation s(scene);
+    const double release = scene.resolved["bodies"][0]["hold_until"].get<double>();
+    double least = 1e300, most = 0;
+    while (!s.finished()) {
+        s.step();
+        ASSERT_TRUE(s.domain().contains(s.bodies()[0].state.position))
+            << "the board left the domain at t = " << s.time();
+        if (s.time() >= release + 0.5) {  // the drain's level settled
+            const double n = static_cast<double>(s.particles().count(swell::Kind::Fluid));
+            least = std::min(least, n), most = std::max(most, n);
+        }
+    }
+    const auto& board = s.bodies()[0];
+    const double mean = board.tracking_error_sum / static_cast<double>(board.tracking_steps);
+    std::printf("quick steady wave: fluid count %.0f to %.0f; mean |Z - Z~| = %.4f\n", least, most,
+                mean);
+    const double spacing = scene.resolved["fluid"]["spacing"].get<double>();
+    const double inflow_layer = 0.6 * 0.18 / (spacing * spacing);
+    EXPECT_LT(most - least, 0.02 * most + inflow_layer);
+    EXPECT_LT(mean, 0.05);
+    EXPECT_EQ(s.wall_crossings().total_crossed(), 0);
 }
