@@ -12,6 +12,7 @@
 #    ... -0.2, to t = 10) into docs/results/controllers_runs, or with --quick
 #    controllers_quick.sweep.json (the paper's and integral_inclination, to
 #    t = 6) into docs/results/controllers_quick_runs, N members at a time;
+#    and writes docs/results/controllers_full.md (controllers_quick.md);
 # 3. prints the table (tools/controllers.py, written with its plots into the
 #    sweep folder) and the wave's steadiness (tools/steady_wave.py) of one
 #    member per controller.
@@ -43,7 +44,7 @@ rc=0
 [ "$rc" -le 1 ] || exit "$rc"  # 1: a member failed; the table lists it
 members=()
 for m in "$out"/*/; do [ -f "$m/board.csv" ] && members+=("${m%/}"); done
-md=docs/results/controllers$quick.md
+md=docs/results/controllers${quick:-_full}.md  # controllers.md is the overview, by hand
 {
   echo "# Controllers in the steady wave${quick:+ (quick scene)}"
   echo
@@ -68,7 +69,7 @@ md=docs/results/controllers$quick.md
     echo "\`tools/steady_wave.py $member --from $release\`:"
     echo
     /usr/bin/python3 tools/steady_wave.py "$member" --from "$release" --out "$member/wave.png" |
-      sed -e 's/^[^|].*/&  /'
+      grep -v '^wrote ' | sed -e 's/^[^|].*/&  /'
     echo
     echo "![the surface]($(basename "$out")/$(basename "$member")/wave.png)"
     echo

@@ -78,6 +78,8 @@ def main():
     parser.add_argument("--out", type=Path)
     parser.add_argument("--check", action="store_true")
     args = parser.parse_args()
+    data_end = float(np.genfromtxt(args.run / "probes.csv", delimiter=",", names=True)["time"][-1])
+    args.end = min(args.end, data_end)  # a shorter run is judged over what it has
     a = analyse(args.run, args.start, args.end)
     h = a["h"]
     print(f"{args.run}: the surface over [{args.start}, {args.end}] s, {RUNNING_MEAN} s running "
