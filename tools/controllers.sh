@@ -33,10 +33,15 @@ done
 
 scene=scenes/surfing/steady_wave$quick.json
 relaxed=runs/steady_wave${quick}_relaxed
-release=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["bodies"][0]["hold_until"])' "$scene")
+# The release: the sweep's own (the quick one keeps 1.5 s, longer than the scene's), else the scene's.
+release=$(/usr/bin/python3 -c 'import json,sys
+sweep = json.load(open(sys.argv[2]))
+print(sweep.get("set", {}).get("/bodies/0/hold_until", json.load(open(sys.argv[1]))["bodies"][0]["hold_until"]))' \
+  "$scene" "scenes/surfing/controllers$quick.sweep.json")
 if [ ! -f "$relaxed/final.checkpoint" ]; then
   echo "controllers: forming the wave with the board held, to t = $release ($relaxed)"
-  "$swell" run "$scene" --set "/time/end=$release" --set /output/vtk=false --out "$relaxed" --quiet
+  "$swell" run "$scene" --set "/bodies/0/hold_until=$release" --set "/time/end=$release" \
+    --set /output/vtk=false --out "$relaxed" --quiet
 fi
 out=docs/results/controllers${quick}_runs
 rc=0

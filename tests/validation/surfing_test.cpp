@@ -102,9 +102,10 @@ TEST(Surfing, QuickVariantRunsWithTheControllerAndThePointBalanceCloses) {
 // this coarse scene's count; the paper's set-up gains water until its jump
 // drowns the inflow), and the best of our controllers
 // (integral_inclination, theta~ from -0.17) holds the board: mean |Z - Z~|
-// over the whole 3 s under control, the approach from Z = -0.27 included,
-// below 0.05 (measured 0.033 on the development machine; the paper's
-// controller on the same wave 0.053, docs/results/controllers.md).
+// over the whole 2 s under control, the approach from Z = -0.27 included,
+// below 0.05 (measured 0.042 over the scene's 2 s on the development
+// machine; over [1.5, 4.5] s of a longer hold, 0.033 against the paper's
+// controller's 0.053, docs/results/controllers.md).
 TEST(SteadyWave, QuickSceneHoldsItsWaterAndTheBestControllerHoldsTheBoard) {
     auto scene = load("scenes/surfing/steady_wave_quick.json", {"/output/vtk=false"});
     ASSERT_EQ(scene.resolved["bodies"][0]["controller"]["type"], "integral_inclination");
