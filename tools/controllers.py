@@ -90,7 +90,6 @@ def measure(run, settle):
         "z": z,
         "theta_hat": col.get("theta_hat", np.full_like(t, np.nan))[free],
         "theta": col.get("theta", np.full_like(t, np.nan))[free],
-        "target_theta": col["target_theta"][free] if "target_theta" in col else None,
         "x": col["x"][free] if "x" in col else None,
     }
 

@@ -84,9 +84,11 @@ LagCompensatedInclinationController::LagCompensatedInclinationController(
     const Parameters& p, const PluginContext& context)
     : InclinationWithIntegral(
           inner_controller(p, context),
-          TargetInclinationIntegrator(p, p.number("target_theta"), designed_gains(p).k_i)),
-      gains_(designed_gains(p)) {
-    inner_.set_gains(gains_.a, gains_.b, gains_.c, gains_.d);
+          TargetInclinationIntegrator(p, p.number("target_theta"), designed_gains(p).k_i)) {
+    // The integrator above needed k_i before this body could run; the
+    // design is a few multiplications, so it is done again rather than kept.
+    const Gains g = designed_gains(p);
+    inner_.set_gains(g.a, g.b, g.c, g.d);
 }
 
 }  // namespace swell::plugins

@@ -43,11 +43,8 @@ class LagCompensatedInclinationController final : public InclinationWithIntegral
     static Gains place_poles(double mu, double mu_v, double mu_z, double tau,
                              const std::array<double, 5>& poles);
 
-    const Gains& gains() const { return gains_; }
-
   private:
     static Gains designed_gains(const Parameters& p);
-    Gains gains_;
 };
 
 }  // namespace swell::plugins

@@ -40,7 +40,6 @@ class OdeInclinationController final : public Controller {
     // lags theta), and theta~ moved while it runs. The type ode_inclination
     // itself never calls them.
     void set_gains(double a, double b, double c, double d = 0) { a_ = a, b_ = b, c_ = c, d_ = d; }
-    double d() const { return d_; }
     void set_target_theta(double theta) { target_theta_ = theta; }
     double target_theta() const { return target_theta_; }
     double target_z() const { return target_z_; }
