@@ -89,11 +89,15 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
             ++entered;
             if (!hold_back)
                 continue;
-            // Back to where the path met the face, on it exactly (the open box
-            // leaves it outside); no velocity into the wall.
+            // The step's motion into the wall is undone: the point keeps its
+            // height above the face from before the step and slides along it;
+            // no velocity into the wall. Put on the face itself, as this did
+            // before, a point sits half a spacing from the wall's first row and
+            // is caught again at every step it is pushed down: such points
+            // gathered into a sheet on the surfing channel's floor that grew
+            // until it blew up (docs/decisions.md, "Held back onto the face").
             const int a = e->axis;
-            for (int d = 0; d < dim; ++d)
-                x.c[d][i] += (d == a ? e->face : p0[d] + e->t * (p1[d] - p0[d])) - p1[d];
+            x.c[a][i] += p0[a] - p1[a];
             const double into = p1[a] - p0[a];
             if (into * u_half.c[a][i] > 0)
                 u_half.c[a][i] = 0;

@@ -68,6 +68,53 @@ TEST(PathEntry, FindsEntriesAndPassagesNotStaysOrMisses) {
 
 // The boxes a tank declares hold each of its wall points exactly once and
 // none of the fluid's lattice, open or closed, in 2D and 3D.
+// A point held back keeps its height above the wall from before the step,
+// slides along it, and loses its velocity into it; pushed down again and
+// again it stays where it was. Put on the face itself instead, it would sit
+// half a spacing from the wall's first row and be caught at every step: the
+// sheet of such points that blew up the quick steady wave (docs/decisions.md).
+TEST(WallCrossings, AHeldBackPointKeepsItsHeightAndSlidesAlongTheWall) {
+    swell::Domain domain;
+    domain.dimension = 2;
+    domain.min = V(0, -1, 0);
+    domain.max = V(2, 1, 0);
+    domain.walls.push_back({"floor", V(0, -1, 0), V(2, 0, 0)});
+    swell::ParticleStore p(2);
+    p.declare_vector(swell::field::position);
+    p.declare_vector(swell::field::velocity);
+    p.declare_vector(swell::field::velocity_half);
+    p.add_points(2, swell::Kind::Fluid);
+    const double dt = 0.01;
+    // Point 0: 4 mm above the floor, moving down 1 m/s and along it 0.5 m/s,
+    // drifted 10 mm down to 6 mm inside. Point 1: well above, untouched.
+    p.set_vector_at(swell::field::velocity_half, 0, V(0.5, -1, 0));
+    p.set_vector_at(swell::field::velocity, 0, V(0.5, -1, 0));
+    p.set_vector_at(swell::field::position, 0, V(1.0 + 0.5 * dt, 0.004 - dt, 0));
+    p.set_vector_at(swell::field::velocity_half, 1, V(0, -1, 0));
+    p.set_vector_at(swell::field::position, 1, V(1.0, 0.5 - dt, 0));
+    swell::WallCrossings walls(domain, true);
+    walls.count(p, domain, dt);
+    V x = p.vector_at(swell::field::position, 0);
+    EXPECT_NEAR(x[1], 0.004, 1e-15);  // its height before the step, not the face (0)
+    EXPECT_NEAR(x[0], 1.005, 1e-15);  // the whole step along the wall
+    EXPECT_EQ(p.vector_at(swell::field::velocity_half, 0)[1], 0.0);
+    EXPECT_EQ(p.vector_at(swell::field::velocity, 0)[1], 0.0);
+    EXPECT_EQ(p.vector_at(swell::field::velocity, 0)[0], 0.5);
+    EXPECT_NEAR(p.vector_at(swell::field::position, 1)[1], 0.49, 1e-15);
+    EXPECT_EQ(walls.total_held_back(), 1);
+    EXPECT_EQ(walls.total_crossed(), 0);
+    // Pushed down again: by less than its height it moves down; by more, it
+    // stays where it was (the face is never where it ends up).
+    for (const double down : {0.003, 0.02}) {
+        p.set_vector_at(swell::field::velocity_half, 0, V(0, -down / dt, 0));
+        p.set_vector_at(swell::field::position, 0, V(1.005, 0.004 - down, 0));
+        walls.count(p, domain, dt);
+        x = p.vector_at(swell::field::position, 0);
+        EXPECT_NEAR(x[1], down < 0.004 ? 0.004 - down : 0.004, 1e-15) << "down " << down;
+    }
+    EXPECT_EQ(walls.total_held_back(), 2);
+}
+
 TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
     for (const int dim : {2, 3})
         for (const bool open_top : {true, false}) {
