@@ -45,128 +45,139 @@ std::string short_number(double value) {
     return text.str();
 }
 
-Eigen::Vector3d to_vector(const Json& array) {
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < array.size() && i < 3; ++i)
-        v[static_cast<int>(i)] = array[i].get<double>();
-    return v;
-}
 }  // namespace
 
 Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
-    const Json& s = scene.resolved;
-    const int dim = scene.dimension;
-
-    domain_.dimension = dim;
-    domain_.min = to_vector(s["domain"]["min"]);
-    domain_.max = to_vector(s["domain"]["max"]);
-    gravity_ = to_vector(s["gravity"]);
-    dt_ = s["time"]["step"].get<double>();
-    end_time_ = s["time"]["end"].get<double>();
-    min_density_ratio_ = s["checks"]["min_density_ratio"].get<double>();
-    max_density_ratio_ = s["checks"]["max_density_ratio"].get<double>();
-    sort_every_ = s["performance"]["sort_every"].get<int>();
+    const SceneSettings settings = read_scene_settings(scene.resolved);
+    domain_.dimension = scene.dimension;
+    domain_.min = settings.domain_min;
+    domain_.max = settings.domain_max;
+    gravity_ = settings.gravity;
+    dt_ = settings.step;
+    end_time_ = settings.end;
+    min_density_ratio_ = settings.min_density_ratio;
+    max_density_ratio_ = settings.max_density_ratio;
+    sort_every_ = settings.sort_every;
 
     PluginContext context;
-    context.dimension = dim;
+    context.dimension = scene.dimension;
     context.gravity = gravity_;
-    if (s.contains("fluid")) {
-        const Json& f = s["fluid"];
-        FluidModel model;
-        model.rest_density = f["rest_density"].get<double>();
-        model.spacing = f["spacing"].get<double>();
-        model.h = model.spacing * f["smoothing_ratio"].get<double>();
-        model.point_mass = model.rest_density * std::pow(model.spacing, dim);
-        context.spacing = model.spacing;
-        context.smoothing_length = model.h;
-        context.rest_density = model.rest_density;
-
-        model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context, model.kernel_origin);
-        model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context, model.eos_origin);
-        // The kernel is asked for values only here, so a kernel that returns
-        // NaN or an infinity anywhere in its support is caught here, once.
-        const CallSite tabulating = CallSite::setup("tabulating the kernel", &scene.source);
-        const double support =
-            call_plugin(model.kernel_origin, tabulating, [&] { return model.kernel->support(); });
-        if (!std::isfinite(support) || support <= 0)
-            throw_plugin_fault(model.kernel_origin, tabulating, "returned an invalid value",
-                               "support() = " + format_number(support) +
-                                   "; expected a finite number > 0 (in units of h)");
-        model.table = call_plugin(model.kernel_origin, tabulating,
-                                  [&] { return KernelTable(*model.kernel, model.h, dim); });
-        if (const double q = model.table.first_non_finite_q(); q >= 0)
-            throw_plugin_fault(model.kernel_origin, tabulating, "returned a non-finite value",
-                               "a value or derivative that is not finite at q = " +
-                                   format_number(q) + " (q = |r|/h)");
-        const CallSite sound = CallSite::setup("sound speed", &scene.source);
-        model.sound_speed =
-            call_plugin(model.eos_origin, sound, [&] { return model.eos->sound_speed(); });
-        if (!std::isfinite(model.sound_speed) || model.sound_speed <= 0)
-            throw_plugin_fault(model.eos_origin, sound, "returned an invalid value",
-                               "sound_speed() = " + format_number(model.sound_speed) +
-                                   " m/s; expected a finite number > 0");
-        const std::string walls = f["wall_density"].get<std::string>();
-        model.wall_density = walls == "continuity" ? WallDensity::Continuity
-                             : walls == "rest"     ? WallDensity::Rest
-                                                   : WallDensity::Extrapolated;
-        model.viscosity = {f["artificial_viscosity"].get<double>(), model.sound_speed, model.h};
-        const std::string diffusion = f["density_diffusion"].get<std::string>();
-        model.diffusion.type = diffusion == "molteni_colagrossi"
-                                   ? DensityDiffusion::Type::MolteniColagrossi
-                               : diffusion == "fourtakas" ? DensityDiffusion::Type::Fourtakas
-                                                          : DensityDiffusion::Type::None;
-        model.diffusion.delta = f["density_diffusion_delta"].get<double>();
-        model.diffusion.h = model.h;
-        model.diffusion.sound_speed = model.sound_speed;
-        model.diffusion.gravity = gravity_;
-        if (model.wall_density == WallDensity::Extrapolated ||
-            model.diffusion.type == DensityDiffusion::Type::Fourtakas) {
-            const CallSite sampling =
-                CallSite::setup("sampling the equation of state", &scene.source);
-            const std::vector<double> rho = EquationOfStateTable::sample_densities(
-                model.rest_density, min_density_ratio_, max_density_ratio_);
-            std::vector<double> p(rho.size());
-            call_plugin(model.eos_origin, sampling,
-                        [&] { model.eos->pressure(rho.data(), p.data(), rho.size()); });
-            if (const std::size_t k = first_non_finite(p.data(), p.size()); k < p.size())
-                throw_plugin_fault(
-                    model.eos_origin, sampling, "returned a non-finite value",
-                    "p(" + format_number(rho[k]) + ") = " + format_number(p[k]) + " Pa");
-            try {
-                model.eos_table = EquationOfStateTable(rho, p);
-            } catch (const std::invalid_argument& e) {
-                throw_plugin_fault(model.eos_origin, sampling, "returned an invalid value",
-                                   e.what());
-            }
-        }
-        model.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
-        fluid_ = std::move(model);
+    if (settings.fluid) {
+        fluid_ = make_fluid_model(scene, *settings.fluid, context);
         if (fluid_->wall_density == WallDensity::Extrapolated)
             fluid_->wall_pressure = ExtrapolatedWallPressure(fluid_->eos_table);
-
-        for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
-            particles_.declare_vector(name);
-        particles_.declare_scalar(field::density, fluid_->rest_density);
-        particles_.declare_scalar(field::density_rate);
-        particles_.declare_scalar(field::pressure);
-        particles_.declare_scalar(field::mass, fluid_->point_mass);
-
-        for (std::size_t b = 0; b < f["blocks"].size(); ++b)
-            add_box_points(scene.source, f["blocks"][b], Kind::Fluid,
-                           "/fluid/blocks/" + std::to_string(b));
-        for (std::size_t w = 0; w < s["walls"].size(); ++w) {
-            add_box_points(scene.source, s["walls"][w], Kind::Wall, "/walls/" + std::to_string(w));
-            domain_.walls.push_back(WallRegion{"walls_" + std::to_string(w),
-                                               to_vector(s["walls"][w]["min"]),
-                                               to_vector(s["walls"][w]["max"])});
-        }
-        for (std::size_t t = 0; t < s["tanks"].size(); ++t)
-            add_tank_points(s["tanks"][t], "tank_" + std::to_string(t));
-        for (std::size_t b = 0; b < s["bodies"].size(); ++b)
-            add_body(scene, b, context);
+        place_points(scene, settings, context);
     }
+    set_up_boundaries(scene, settings.boundaries, context);
+    // Every wall is placed now.
+    crossings_ = WallCrossings(domain_, settings.fluid && settings.fluid->no_penetration);
+    list_phases();
+    if (fluid_) {
+        if (settings.fluid->hydrostatic_surface)
+            set_hydrostatic_density(*settings.fluid->hydrostatic_surface, scene.source);
+        update_pressure_checked(CallSite::setup("initial pressure", &scene.source));
+    }
+}
 
-    for (std::size_t b = 0; b < s["boundaries"].size(); ++b) {
+// The fluid's constants and plugins; each plugin asked once here for what the
+// loop needs of it (support, sound speed, the eos sampled), so that a faulty
+// one is caught at set-up with its name, not mid-run. Fills the context's
+// fluid constants for the plugins made after it.
+FluidModel Simulation::make_fluid_model(LoadedScene& scene, const FluidSettings& f,
+                                        PluginContext& context) const {
+    const int dim = scene.dimension;
+    FluidModel model;
+    model.rest_density = f.rest_density;
+    model.spacing = f.spacing;
+    model.h = model.spacing * f.smoothing_ratio;
+    model.point_mass = model.rest_density * std::pow(model.spacing, dim);
+    context.spacing = model.spacing;
+    context.smoothing_length = model.h;
+    context.rest_density = model.rest_density;
+
+    model.kernel = create_at<Kernel>(scene, "/fluid/kernel", context, model.kernel_origin);
+    model.eos = create_at<EquationOfState>(scene, "/fluid/eos", context, model.eos_origin);
+    // The kernel is asked for values only here, so a kernel that returns
+    // NaN or an infinity anywhere in its support is caught here, once.
+    const CallSite tabulating = CallSite::setup("tabulating the kernel", &scene.source);
+    const double support =
+        call_plugin(model.kernel_origin, tabulating, [&] { return model.kernel->support(); });
+    if (!std::isfinite(support) || support <= 0)
+        throw_plugin_fault(model.kernel_origin, tabulating, "returned an invalid value",
+                           "support() = " + format_number(support) +
+                               "; expected a finite number > 0 (in units of h)");
+    model.table = call_plugin(model.kernel_origin, tabulating,
+                              [&] { return KernelTable(*model.kernel, model.h, dim); });
+    if (const double q = model.table.first_non_finite_q(); q >= 0)
+        throw_plugin_fault(
+            model.kernel_origin, tabulating, "returned a non-finite value",
+            "a value or derivative that is not finite at q = " + format_number(q) + " (q = |r|/h)");
+    const CallSite sound = CallSite::setup("sound speed", &scene.source);
+    model.sound_speed =
+        call_plugin(model.eos_origin, sound, [&] { return model.eos->sound_speed(); });
+    if (!std::isfinite(model.sound_speed) || model.sound_speed <= 0)
+        throw_plugin_fault(model.eos_origin, sound, "returned an invalid value",
+                           "sound_speed() = " + format_number(model.sound_speed) +
+                               " m/s; expected a finite number > 0");
+    model.wall_density = f.wall_density;
+    model.viscosity = {f.artificial_viscosity, model.sound_speed, model.h};
+    model.diffusion.type = f.density_diffusion;
+    model.diffusion.delta = f.density_diffusion_delta;
+    model.diffusion.h = model.h;
+    model.diffusion.sound_speed = model.sound_speed;
+    model.diffusion.gravity = gravity_;
+    if (model.wall_density == WallDensity::Extrapolated ||
+        model.diffusion.type == DensityDiffusion::Type::Fourtakas) {
+        const CallSite sampling = CallSite::setup("sampling the equation of state", &scene.source);
+        const std::vector<double> rho = EquationOfStateTable::sample_densities(
+            model.rest_density, min_density_ratio_, max_density_ratio_);
+        std::vector<double> p(rho.size());
+        call_plugin(model.eos_origin, sampling,
+                    [&] { model.eos->pressure(rho.data(), p.data(), rho.size()); });
+        if (const std::size_t k = first_non_finite(p.data(), p.size()); k < p.size())
+            throw_plugin_fault(model.eos_origin, sampling, "returned a non-finite value",
+                               "p(" + format_number(rho[k]) + ") = " + format_number(p[k]) + " Pa");
+        try {
+            model.eos_table = EquationOfStateTable(rho, p);
+        } catch (const std::invalid_argument& e) {
+            throw_plugin_fault(model.eos_origin, sampling, "returned an invalid value", e.what());
+        }
+    }
+    model.precision = f.precision;
+    return model;
+}
+
+// The fields a fluid needs, then its points: blocks of fluid, wall boxes,
+// tanks and bodies, in the scene's order.
+void Simulation::place_points(LoadedScene& scene, const SceneSettings& settings,
+                              const PluginContext& context) {
+    for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
+        particles_.declare_vector(name);
+    particles_.declare_scalar(field::density, fluid_->rest_density);
+    particles_.declare_scalar(field::density_rate);
+    particles_.declare_scalar(field::pressure);
+    particles_.declare_scalar(field::mass, fluid_->point_mass);
+
+    const std::vector<PointBox>& blocks = settings.fluid->blocks;
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+        add_box_points(scene.source, blocks[b], Kind::Fluid, "/fluid/blocks/" + std::to_string(b));
+    for (std::size_t w = 0; w < settings.walls.size(); ++w) {
+        const PointBox& wall = settings.walls[w];
+        add_box_points(scene.source, wall, Kind::Wall, "/walls/" + std::to_string(w));
+        domain_.walls.push_back(WallRegion{"walls_" + std::to_string(w), wall.min, wall.max});
+    }
+    for (std::size_t t = 0; t < settings.tanks.size(); ++t)
+        add_tank_points(settings.tanks[t], "tank_" + std::to_string(t));
+    for (std::size_t b = 0; b < settings.bodies.size(); ++b)
+        add_body(scene, settings.bodies[b], b, context);
+}
+
+// The boundary conditions, in the scene's order: each sets itself up on the
+// points placed so far and may make axes periodic or open the domain.
+void Simulation::set_up_boundaries(LoadedScene& scene, std::size_t count,
+                                   const PluginContext& context) {
+    const int dim = scene.dimension;
+    for (std::size_t b = 0; b < count; ++b) {
         const std::string pointer = "/boundaries/" + std::to_string(b);
         boundary_origins_.emplace_back();
         boundaries_.push_back(
@@ -191,9 +202,10 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
                                                " long along it: enlarge the domain or make "
                                                "/fluid/spacing smaller");
     }
-    // Every wall is placed now.
-    crossings_ = WallCrossings(domain_, fluid_ && s["fluid"]["no_penetration"].get<bool>());
-    // The phases this scene runs, in the order of Simulation::step(); the others return at once.
+}
+
+// The phases this scene runs, in the order of Simulation::step(); the others return at once.
+void Simulation::list_phases() {
     const bool bc = !boundaries_.empty();
     if (bc)
         phases_.push_back("boundaries (before forces)");
@@ -216,12 +228,6 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         phases_.push_back("boundaries (after integration)");
     if (fluid_)
         phases_.push_back("health checks");
-
-    if (fluid_) {
-        if (s["fluid"].contains("hydrostatic_surface"))
-            set_hydrostatic_density(to_vector(s["fluid"]["hydrostatic_surface"]), scene.source);
-        update_pressure_checked(CallSite::setup("initial pressure", &scene.source));
-    }
 }
 
 void Simulation::update_pressure_checked(const CallSite& site) {
@@ -247,9 +253,9 @@ void Simulation::add_points_with_velocity(const std::vector<Eigen::Vector3d>& po
     }
 }
 
-void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginContext& context) {
+void Simulation::add_body(LoadedScene& scene, const BodySettings& spec, std::size_t index,
+                          const PluginContext& context) {
     const std::string pointer = "/bodies/" + std::to_string(index);
-    const Json& spec = scene.resolved["bodies"][index];
     const int dim = particles_.dimension();
     if (bodies_.empty()) {
         particles_.declare_scalar(field::body, -1.0);
@@ -257,8 +263,7 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
         particles_.declare_vector(field::rigid_force);
     }
     RigidBody body;
-    body.name =
-        spec.contains("name") ? spec["name"].get<std::string>() : "body" + std::to_string(index);
+    body.name = spec.name;
     // The body's series is NAME.csv in the run folder: the name must make a
     // plain file name that no other output uses.
     if (!is_plain_name(body.name) || body.name == "series" || body.name == "probes")
@@ -270,15 +275,15 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
         if (other.name == body.name)
             scene.source.fail(pointer + "/name", "expected a name no other body has, found \"" +
                                                      body.name + "\" twice");
-    body.hold_until = spec["hold_until"].get<double>();
+    body.hold_until = spec.hold_until;
     // Degrees of freedom by name; a 2D body moves along x, y and turns about z only.
     const std::vector<std::string> dofs =
         dim == 3 ? std::vector<std::string>{"x", "y", "z", "rx", "ry", "rz"}
                  : std::vector<std::string>{"x", "y", "rz"};
-    auto read_dofs = [&](const char* key, std::array<bool, 3>& translation,
-                         std::array<bool, 3>& rotation) {
-        for (std::size_t k = 0; k < spec[key].size(); ++k) {
-            const std::string dof = spec[key][k].get<std::string>();
+    auto read_dofs = [&](const char* key, const std::vector<std::string>& names,
+                         std::array<bool, 3>& translation, std::array<bool, 3>& rotation) {
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            const std::string& dof = names[k];
             if (std::find(dofs.begin(), dofs.end(), dof) == dofs.end())
                 scene.source.fail(
                     pointer + "/" + key + "/" + std::to_string(k),
@@ -286,20 +291,17 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
             (dof.size() == 2 ? rotation : translation)[dof.back() - 'x'] = true;
         }
     };
-    read_dofs("hold_free", body.hold_free_translation, body.hold_free_rotation);
-    read_dofs("locked", body.locked_translation, body.locked_rotation);
-    body.volume_correction = spec["volume_correction"].get<bool>();
-    body.contact_period_steps = spec["contact_period_steps"].get<double>();
-    body.contact_damping_ratio = spec["contact_damping_ratio"].get<double>();
-    body.force_reading =
-        spec["force_reading"] == "literal" ? ForceReading::Literal : ForceReading::Pressure;
+    read_dofs("hold_free", spec.hold_free, body.hold_free_translation, body.hold_free_rotation);
+    read_dofs("locked", spec.locked, body.locked_translation, body.locked_rotation);
+    body.volume_correction = spec.volume_correction;
+    body.contact_period_steps = spec.contact_period_steps;
+    body.contact_damping_ratio = spec.contact_damping_ratio;
+    body.force_reading = spec.force_reading;
 
-    std::vector<Box> boxes;
+    const std::vector<Box>& boxes = spec.boxes;
     std::vector<Eigen::Vector3d> points;
-    for (std::size_t k = 0; k < spec["boxes"].size(); ++k) {
-        const Json& b = spec["boxes"][k];
-        boxes.push_back(Box{to_vector(b["min"]), to_vector(b["max"])});
-        auto filled = fill_box(boxes.back().min, boxes.back().max, fluid_->spacing, dim);
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+        auto filled = fill_box(boxes[k].min, boxes[k].max, fluid_->spacing, dim);
         if (filled.empty())
             scene.source.fail(pointer + "/boxes/" + std::to_string(k),
                               "expected a box at least one spacing (" +
@@ -307,22 +309,20 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
                                   ") wide along every axis, found one that holds no point");
         points.insert(points.end(), filled.begin(), filled.end());
     }
-    const MassProperties mp = box_mass_properties(boxes, spec["density"].get<double>(), dim);
-    const Json& angles = spec["rotation_degrees"];
-    const double to_radians = M_PI / 180.0;
-    const Eigen::Matrix3d turn =
-        (Eigen::AngleAxisd(angles[2].get<double>() * to_radians, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(angles[1].get<double>() * to_radians, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(angles[0].get<double>() * to_radians, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    const MassProperties mp = box_mass_properties(boxes, spec.density, dim);
+    const Eigen::Vector3d angles = spec.rotation_degrees * (M_PI / 180.0);
+    const Eigen::Matrix3d turn = (Eigen::AngleAxisd(angles[2], Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(angles[1], Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(angles[0], Eigen::Vector3d::UnitX()))
+                                     .toRotationMatrix();
     body.state.mass = mp.mass;
     body.state.principal_inertia = mp.principal_inertia;
     body.state.position = mp.centre;
     body.state.orientation = turn * mp.principal_axes;
     body.initial_orientation = mp.principal_axes;  // angles are reported from the unrotated pose
     body.held_position = mp.centre;
-    body.state.velocity = body.state.velocity_half = to_vector(spec["velocity"]);
-    body.state.angular_velocity = to_vector(spec["angular_velocity"]);
+    body.state.velocity = body.state.velocity_half = spec.velocity;
+    body.state.angular_velocity = spec.angular_velocity;
 
     const std::size_t first = particles_.add_points(points.size(), Kind::Rigid);
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -335,7 +335,7 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
 
     body.integrator =
         create_at<RigidIntegrator>(scene, pointer + "/integrator", context, body.integrator_origin);
-    if (spec.contains("controller"))
+    if (spec.has_controller)
         body.controller =
             create_at<Controller>(scene, pointer + "/controller", context, body.controller_origin);
     bodies_.push_back(std::move(body));
@@ -343,15 +343,16 @@ void Simulation::add_body(LoadedScene& scene, std::size_t index, const PluginCon
     move_rigid_points(particles_, bodies_, 0.0);
 }
 
-void Simulation::add_tank_points(const Json& tank, const std::string& name) {
-    int layers = static_cast<int>(tank["layers"].get<long long>());
+void Simulation::add_tank_points(const TankSettings& tank, const std::string& name) {
+    int layers = tank.layers;
     if (layers == 0)  // enough to cover the support from the innermost fluid layer
         layers = static_cast<int>(std::ceil(fluid_->table.radius() / fluid_->spacing - 1e-9));
-    const Eigen::Vector3d lo = to_vector(tank["min"]), hi = to_vector(tank["max"]);
-    const bool open_top = tank["open_top"].get<bool>();
+    const Eigen::Vector3d& lo = tank.min;
+    const Eigen::Vector3d& hi = tank.max;
+    const bool open_top = tank.open_top;
     add_points_with_velocity(
         tank_walls(lo, hi, fluid_->spacing, layers, open_top, particles_.dimension()), Kind::Wall,
-        to_vector(tank["velocity"]));
+        tank.velocity);
     for (WallRegion& r :
          tank_wall_regions(lo, hi, fluid_->spacing, layers, open_top, particles_.dimension(), name))
         domain_.walls.push_back(std::move(r));
@@ -389,15 +390,14 @@ void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface,
     }
 }
 
-void Simulation::add_box_points(const SceneSource& source, const Json& box, Kind kind,
+void Simulation::add_box_points(const SceneSource& source, const PointBox& box, Kind kind,
                                 const std::string& pointer) {
-    const auto points = fill_box(to_vector(box["min"]), to_vector(box["max"]), fluid_->spacing,
-                                 particles_.dimension());
+    const auto points = fill_box(box.min, box.max, fluid_->spacing, particles_.dimension());
     if (points.empty())
         source.fail(pointer, "expected a box at least one spacing (" +
                                  Json(fluid_->spacing).dump() +
                                  ") wide along every axis, found one that holds no point");
-    add_points_with_velocity(points, kind, to_vector(box["velocity"]));
+    add_points_with_velocity(points, kind, box.velocity);
 }
 
 StepContext Simulation::context() {

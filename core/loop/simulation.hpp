@@ -14,6 +14,7 @@
 #include "checkpoint/checkpoint_file.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
+#include "loop/scene_settings.hpp"
 #include "neighbors/neighbour_list.hpp"
 #include "plugin/plugin_fault.hpp"
 #include "rigid/rigid_body.hpp"
@@ -27,13 +28,6 @@
 #include "walls/wall_crossings.hpp"
 
 namespace swell {
-
-// How wall points get their density and pressure (/fluid/wall_density).
-enum class WallDensity {
-    Continuity,    // by the continuity equation, as the fluid (dynamic boundary points)
-    Rest,          // always rho0, p = 0: the paper's literal walls
-    Extrapolated,  // from the fluid around them (walls/extrapolated_wall_pressure.hpp)
-};
 
 // The fluid's models and constants; absent when the scene has no /fluid.
 struct FluidModel {
@@ -132,10 +126,19 @@ class Simulation {
     StepContext context();
     // "step N, t = T s: ", the start of every message about the run's state.
     std::string where() const;
+    // The steps of building one, in the constructor's order.
+    FluidModel make_fluid_model(LoadedScene& scene, const FluidSettings& settings,
+                                PluginContext& context) const;
+    void place_points(LoadedScene& scene, const SceneSettings& settings,
+                      const PluginContext& context);
+    void set_up_boundaries(LoadedScene& scene, std::size_t count, const PluginContext& context);
+    void list_phases();
+
     void add_points_with_velocity(const std::vector<Eigen::Vector3d>& points, Kind kind,
                                   const Eigen::Vector3d& velocity);
-    void add_tank_points(const Json& tank, const std::string& name);
-    void add_body(LoadedScene& scene, std::size_t index, const PluginContext& context);
+    void add_tank_points(const TankSettings& tank, const std::string& name);
+    void add_body(LoadedScene& scene, const BodySettings& settings, std::size_t index,
+                  const PluginContext& context);
     void set_hydrostatic_density(const Eigen::Vector3d& surface, const SceneSource& source);
     // Pressure from density through the eos, which must return a finite
     // pressure for every point; a fault is reported as the eos's at `site`.
@@ -146,7 +149,7 @@ class Simulation {
     }
     // The site of a plugin call in `phase` of the step being run.
     CallSite site(const char* phase) const { return CallSite::run(phase, step_, time_); }
-    void add_box_points(const SceneSource& source, const Json& box, Kind kind,
+    void add_box_points(const SceneSource& source, const PointBox& box, Kind kind,
                         const std::string& pointer);
 
     // The phases of one step (time_loop.cpp).
