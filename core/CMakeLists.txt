@@ -31,6 +31,7 @@ add_library(swell_core SHARED
   walls/wall_crossings.cpp
   walls/extrapolated_wall_pressure.cpp
   walls/wall_contact.cpp
+  loop/scene_settings.cpp
   loop/simulation.cpp
   rigid/body_geometry.cpp
   rigid/rigid_coupling.cpp
