@@ -2,7 +2,7 @@
 """Does a run's wave stand still? Issue 17's test of the steady wave, from a
 run of scenes/surfing/steady_wave.json (or its quick variant):
 
-    /usr/bin/python3 tools/steady_wave.py RUN [--from 2] [--to 10] [--out FIG.png] [--check]
+    /usr/bin/python3 tools/steady_wave.py RUN [--from 2] [--to 10] [--out FIG.png] [--check] [--row]
 
 - the free surface: each wave gauge of the scene (/probes/surface, one box
   per 0.1 m of z on the face) smoothed by a 0.25 s running mean; its peak to
@@ -12,7 +12,8 @@ run of scenes/surfing/steady_wave.json (or its quick variant):
 - the run finished (no guard failure) and its point balance closed
   (summary.json).
 
-Prints a table and the verdict; --check exits 1 if any of it fails. --out
+Prints a table and the verdict (--row: one Markdown row of a table of runs,
+its header with --row-header); --check exits 1 if any of it fails. --out
 draws the gauges' smoothed heights against time and the surface profile's
 range against z. Uses Debian's python3-numpy and python3-matplotlib.
 """
@@ -77,11 +78,29 @@ def main():
     parser.add_argument("--to", dest="end", type=float, default=10.0)
     parser.add_argument("--out", type=Path)
     parser.add_argument("--check", action="store_true")
+    parser.add_argument("--row", action="store_true")
+    parser.add_argument("--row-header", action="store_true")
     args = parser.parse_args()
+    if args.row_header:
+        print("| run | over | largest gauge peak to peak (at z) | limit 2h | fluid count peak to peak "
+              "| run ended | point balance | steady |")
+        print("|---|---|---|---|---|---|---|---|")
     data_end = float(np.genfromtxt(args.run / "probes.csv", delimiter=",", names=True)["time"][-1])
     args.end = min(args.end, data_end)  # a shorter run is judged over what it has
     a = analyse(args.run, args.start, args.end)
     h = a["h"]
+    share = a["count_peak_to_peak"] / a["count_mean"]
+    steady = (all(g["peak_to_peak"] < 2 * h for g in a["gauges"]) and share < COUNT_TOLERANCE
+              and a["finished"] and a["balance_closes"])
+    if args.row:
+        worst = max(a["gauges"], key=lambda g: g["peak_to_peak"])
+        print(f"| {args.run.name} | [{args.start:g}, {args.end:g}] s | {worst['peak_to_peak']:.4f} m "
+              f"({worst['z']:+.2f}) | {2 * h:.3f} m | {100 * share:.2f}% | {a['state']} | "
+              f"{'closes' if a['balance_closes'] else 'DOES NOT close'} | "
+              f"{'yes' if steady else 'NO'} |")
+        if args.check and not steady:
+            sys.exit(1)
+        return
     print(f"{args.run}: the surface over [{args.start}, {args.end}] s, {RUNNING_MEAN} s running "
           f"mean, limit 2h = {2 * h:.3f} m")
     print("| z | mean height | min | max | peak to peak | < 2h |")
@@ -92,12 +111,10 @@ def main():
         ok_surface &= ok
         print(f"| {g['z']:+.2f} | {g['mean']:+.3f} | {g['min']:+.3f} | {g['max']:+.3f} | "
               f"{g['peak_to_peak']:.4f} | {'yes' if ok else 'NO'} |")
-    share = a["count_peak_to_peak"] / a["count_mean"]
     ok_count = share < COUNT_TOLERANCE
     print(f"fluid count: mean {a['count_mean']:.0f}, peak to peak {a['count_peak_to_peak']:.0f} "
           f"({100 * share:.2f}%, limit {100 * COUNT_TOLERANCE:.0f}%): {'yes' if ok_count else 'NO'}")
     print(f"run: {a['state']}; point balance {'closes' if a['balance_closes'] else 'DOES NOT close'}")
-    steady = ok_surface and ok_count and a["finished"] and a["balance_closes"]
     print("steady" if steady else "NOT steady")
     if args.out:
         import matplotlib
