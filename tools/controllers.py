@@ -13,7 +13,8 @@ held):
 - steady offset: the mean of Z - Z~ over the last second;
 - oscillation: half the largest peak to peak of Z about its own 1 s running
   mean after the first --settle seconds (a ringing board shows here, a slow
-  drift does not);
+  drift does not), and the same over the first and the second half of that
+  time, marked growing where the second is 1.5 times the first and over 5 mm;
 - how the run ended (finished, or the guard's reason).
 Writes DIR/controllers.csv, DIR/controllers_z.png (Z(t), one panel per Z~,
 one line per controller) and DIR/controllers_theta.png (theta^ and theta),
@@ -68,6 +69,7 @@ def measure(run, settle):
     last = t >= t[-1] - 1.0
     summary = json.loads((run / "summary.json").read_text()) if (run / "summary.json").exists() else {}
     oscillation = float("nan")
+    halves = (float("nan"), float("nan"))
     if late.sum() > 2:
         dt = np.median(np.diff(t))
         n = max(1, int(round(1.0 / dt)))
@@ -75,6 +77,9 @@ def measure(run, settle):
             mean = np.convolve(z[late], np.ones(n) / n, mode="valid")
             wiggle = z[late][n // 2: n // 2 + len(mean)] - mean
             oscillation = 0.5 * float(np.ptp(wiggle))
+            half = len(wiggle) // 2
+            if half > 0:
+                halves = (0.5 * float(np.ptp(wiggle[:half])), 0.5 * float(np.ptp(wiggle[half:])))
     status = summary.get("status", "no summary.json")
     return {
         "run": str(run),
@@ -83,6 +88,7 @@ def measure(run, settle):
         "mean_abs_error": float(np.mean(np.abs(z[late] - target))) if late.any() else float("nan"),
         "steady_offset": float(np.mean(z[last] - target)),
         "oscillation": oscillation,
+        "oscillation_halves": halves,
         "under_control": float(t[-1] - released),
         "status": status,
         "error": summary.get("error", ""),
@@ -98,6 +104,17 @@ def fmt(v, spec=".3f"):
     return "n/a" if v != v else format(v, spec)
 
 
+def growth(halves):
+    """The oscillation in the first and second half of the judged time; marked
+    growing where the second is half as large again and above 5 mm (the noise
+    of Z on the water is a few mm)."""
+    first, second = halves
+    if first != first or second != second:
+        return "n/a"
+    grows = second > 1.5 * first and second > 0.005
+    return f"{first:.3f} / {second:.3f}{' (growing)' if grows else ''}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("runs", nargs="+", type=Path)
@@ -109,15 +126,17 @@ def main():
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     targets = sorted({r["target_z"] for r in rows})
     print(f"| controller | Z~ | mean abs(Z - Z~) after {args.settle:g} s | steady offset (last 1 s) "
-          "| largest oscillation | lateral drift | under control | ended |")
-    print("|---|---|---|---|---|---|---|---|")
+          "| largest oscillation | oscillation, first / second half | lateral drift | under control "
+          "| ended |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for c in controllers:
         for target in targets:
             for r in (r for r in rows if r["controller"] == c and r["target_z"] == target):
                 drift = abs(r["x"][-1] - r["x"][0]) if r["x"] is not None else float("nan")
                 ended = "finished" if r["status"] == "finished" else f"{r['status']}: {r['error'][:80]}"
                 print(f"| {c} | {target:g} | {fmt(r['mean_abs_error'])} | {fmt(r['steady_offset'], '+.3f')} "
-                      f"| {fmt(r['oscillation'])} | {fmt(drift)} m | {r['under_control']:.2f} s | {ended} |")
+                      f"| {fmt(r['oscillation'])} | {growth(r['oscillation_halves'])} | {fmt(drift)} m "
+                      f"| {r['under_control']:.2f} s | {ended} |")
     if not args.out:
         return
     args.out.mkdir(parents=True, exist_ok=True)
