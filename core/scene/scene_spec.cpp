@@ -89,10 +89,11 @@ std::vector<ParameterSpec> make_scene_members() {
                               "scenes, about 0.01-0.1 to damp noise in validation tanks"),
                 boolean("no_penetration")
                     .default_value(true)
-                    .describe("stop a fluid point whose step would take it into a wall where "
-                              "its path meets the wall's face, its velocity into the wall "
-                              "cancelled (counted in series.csv as held_back_WALL); false lets "
-                              "it through (counted as crossed_WALL, a leak)"),
+                    .describe("hold back a fluid point whose step would take it into a wall: "
+                              "it keeps its distance from the wall from before the step and "
+                              "moves only along it, its velocity into the wall cancelled "
+                              "(counted in series.csv as held_back_WALL); false lets it through "
+                              "(counted as crossed_WALL, a leak)"),
                 choice("density_diffusion", {"none", "molteni_colagrossi", "fourtakas"})
                     .default_value("none")
                     .describe("a density-diffusion term in the continuity equation (delta-SPH) "

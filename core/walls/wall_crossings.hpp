@@ -32,9 +32,12 @@ std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vecto
 // The walls of a domain by name (several boxes may share one), the running
 // count of fluid points that crossed into each, and optionally (scene:
 // /fluid/no_penetration) a correction that holds them back: a point whose
-// step would take it into a wall is stopped where its path meets the wall's
-// face, its velocity into the wall cancelled (an inelastic wall; no energy
-// is added). It is the backstop of a wall model that almost holds: with the
+// step would take it into a wall keeps its distance from the wall's face
+// from before the step and moves only along it, its velocity into the wall
+// cancelled (an inelastic wall; no energy is added). Not onto the face
+// itself: there a point is half a spacing from the wall's first row and is
+// caught again at every step (the sheet that blew up the quick steady wave,
+// docs/decisions.md). It is the backstop of a wall model that almost holds: with the
 // extrapolated walls the surfing channel's floor still let through about one
 // point in ten steps (docs/decisions.md); a point put back is counted as held
 // back, not as crossed, so the two counts together show how well the walls'
