@@ -105,10 +105,8 @@ def main():
           f"mean, limit 2h = {2 * h:.3f} m")
     print("| z | mean height | min | max | peak to peak | < 2h |")
     print("|---|---|---|---|---|---|")
-    ok_surface = True
     for g in a["gauges"]:
         ok = g["peak_to_peak"] < 2 * h
-        ok_surface &= ok
         print(f"| {g['z']:+.2f} | {g['mean']:+.3f} | {g['min']:+.3f} | {g['max']:+.3f} | "
               f"{g['peak_to_peak']:.4f} | {'yes' if ok else 'NO'} |")
     ok_count = share < COUNT_TOLERANCE
