@@ -28,6 +28,12 @@ add_test(NAME tools.identify_surfer_recovers_known_plant
           ${CMAKE_CURRENT_BINARY_DIR}/tools/identify_surfer)
 set_tests_properties(tools.identify_surfer_recovers_known_plant PROPERTIES
   PASS_REGULAR_EXPRESSION "identify_surfer: ok")
+# Issue 17's test of a steady wave: made-up run folders, steady and not.
+add_test(NAME tools.steady_wave_judges_made_up_runs
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/steady_wave_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/steady_wave)
+set_tests_properties(tools.steady_wave_judges_made_up_runs PROPERTIES
+  PASS_REGULAR_EXPRESSION "steady_wave: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of
