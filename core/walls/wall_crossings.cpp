@@ -44,6 +44,16 @@ std::optional<BoxEntry> path_entry(const Eigen::Vector3d& p0, const Eigen::Vecto
     return entry;
 }
 
+namespace {
+bool inside_open_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                     int dimension) {
+    for (int d = 0; d < dimension; ++d)
+        if (!(p[d] > lo[d] && p[d] < hi[d]))
+            return false;
+    return true;
+}
+}  // namespace
+
 WallCrossings::WallCrossings(const Domain& domain, bool hold_back) : hold_back_(hold_back) {
     for (const WallRegion& r : domain.walls) {
         auto at = std::find(names_.begin(), names_.end(), r.name);
@@ -97,7 +107,17 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
             // gathered into a sheet on the surfing channel's floor that grew
             // until it blew up (docs/decisions.md, "Held back onto the face").
             const int a = e->axis;
-            x.c[a][i] += p0[a] - p1[a];
+            Eigen::Vector3d q = p1;
+            q[a] = p0[a];
+            // Sliding along this wall may end inside another (at a corner)
+            // that was checked before this one: then the whole step is undone.
+            const bool in_another = std::any_of(
+                domain.walls.begin(), domain.walls.end(),
+                [&](const WallRegion& w) { return inside_open_box(q, w.min, w.max, dim); });
+            if (in_another)
+                q = p0;
+            for (int d = 0; d < dim; ++d)
+                x.c[d][i] += q[d] - p1[d];
             const double into = p1[a] - p0[a];
             if (into * u_half.c[a][i] > 0)
                 u_half.c[a][i] = 0;

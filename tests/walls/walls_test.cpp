@@ -115,6 +115,34 @@ TEST(WallCrossings, AHeldBackPointKeepsItsHeightAndSlidesAlongTheWall) {
     EXPECT_EQ(walls.total_held_back(), 2);
 }
 
+// At a corner: a point held back by the floor, sliding along it, would end
+// inside a side wall checked before the floor; it stays where it was instead.
+TEST(WallCrossings, AHeldBackPointDoesNotSlideIntoAnotherWall) {
+    swell::Domain domain;
+    domain.dimension = 2;
+    domain.min = V(0, -1, 0);
+    domain.max = V(3, 1, 0);
+    domain.walls.push_back({"side", V(1.9, 0, 0), V(2, 1, 0)});
+    domain.walls.push_back({"floor", V(0, -1, 0), V(2, 0, 0)});
+    swell::ParticleStore p(2);
+    p.declare_vector(swell::field::position);
+    p.declare_vector(swell::field::velocity);
+    p.declare_vector(swell::field::velocity_half);
+    p.add_points(1, swell::Kind::Fluid);
+    const double dt = 0.01;
+    // From (1.85, 0.004) at (10, -1) m/s to (1.95, -0.006): into the floor,
+    // past the side wall's foot without entering it.
+    p.set_vector_at(swell::field::velocity_half, 0, V(10, -1, 0));
+    p.set_vector_at(swell::field::velocity, 0, V(10, -1, 0));
+    p.set_vector_at(swell::field::position, 0, V(1.95, -0.006, 0));
+    swell::WallCrossings walls(domain, true);
+    walls.count(p, domain, dt);
+    const V x = p.vector_at(swell::field::position, 0);
+    EXPECT_NEAR(x[0], 1.85, 1e-12);  // not 1.95, inside the side wall
+    EXPECT_NEAR(x[1], 0.004, 1e-12);
+    EXPECT_EQ(walls.total_held_back(), 1);
+}
+
 TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
     for (const int dim : {2, 3})
         for (const bool open_top : {true, false}) {
