@@ -64,6 +64,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
     context.gravity = gravity_;
     if (settings.fluid) {
         fluid_ = make_fluid_model(scene, *settings.fluid, context);
+        // Set up here, not in make_fluid_model: it points into the model's
+        // eos table, which must already be where it stays.
         if (fluid_->wall_density == WallDensity::Extrapolated)
             fluid_->wall_pressure = ExtrapolatedWallPressure(fluid_->eos_table);
         place_points(scene, settings, context);

@@ -66,24 +66,36 @@ TEST(PathEntry, FindsEntriesAndPassagesNotStaysOrMisses) {
     EXPECT_EQ(f->axis, 0);
 }
 
-// The boxes a tank declares hold each of its wall points exactly once and
-// none of the fluid's lattice, open or closed, in 2D and 3D.
+namespace {
+// A 2D domain with these walls, and n fluid points with the fields a drift moves.
+swell::Domain domain_with_walls(const V& max, const std::vector<swell::WallRegion>& walls) {
+    swell::Domain domain;
+    domain.dimension = 2;
+    domain.min = V(0, -1, 0);
+    domain.max = max;
+    domain.walls = walls;
+    return domain;
+}
+
+swell::ParticleStore drifting_points(std::size_t n) {
+    swell::ParticleStore p(2);
+    p.declare_vector(swell::field::position);
+    p.declare_vector(swell::field::velocity);
+    p.declare_vector(swell::field::velocity_half);
+    p.add_points(n, swell::Kind::Fluid);
+    return p;
+}
+}  // namespace
+
 // A point held back keeps its height above the wall from before the step,
 // slides along it, and loses its velocity into it; pushed down again and
 // again it stays where it was. Put on the face itself instead, it would sit
 // half a spacing from the wall's first row and be caught at every step: the
 // sheet of such points that blew up the quick steady wave (docs/decisions.md).
 TEST(WallCrossings, AHeldBackPointKeepsItsHeightAndSlidesAlongTheWall) {
-    swell::Domain domain;
-    domain.dimension = 2;
-    domain.min = V(0, -1, 0);
-    domain.max = V(2, 1, 0);
-    domain.walls.push_back({"floor", V(0, -1, 0), V(2, 0, 0)});
-    swell::ParticleStore p(2);
-    p.declare_vector(swell::field::position);
-    p.declare_vector(swell::field::velocity);
-    p.declare_vector(swell::field::velocity_half);
-    p.add_points(2, swell::Kind::Fluid);
+    const swell::Domain domain =
+        domain_with_walls(V(2, 1, 0), {{"floor", V(0, -1, 0), V(2, 0, 0)}});
+    swell::ParticleStore p = drifting_points(2);
     const double dt = 0.01;
     // Point 0: 4 mm above the floor, moving down 1 m/s and along it 0.5 m/s,
     // drifted 10 mm down to 6 mm inside. Point 1: well above, untouched.
@@ -118,17 +130,9 @@ TEST(WallCrossings, AHeldBackPointKeepsItsHeightAndSlidesAlongTheWall) {
 // At a corner: a point held back by the floor, sliding along it, would end
 // inside a side wall checked before the floor; it stays where it was instead.
 TEST(WallCrossings, AHeldBackPointDoesNotSlideIntoAnotherWall) {
-    swell::Domain domain;
-    domain.dimension = 2;
-    domain.min = V(0, -1, 0);
-    domain.max = V(3, 1, 0);
-    domain.walls.push_back({"side", V(1.9, 0, 0), V(2, 1, 0)});
-    domain.walls.push_back({"floor", V(0, -1, 0), V(2, 0, 0)});
-    swell::ParticleStore p(2);
-    p.declare_vector(swell::field::position);
-    p.declare_vector(swell::field::velocity);
-    p.declare_vector(swell::field::velocity_half);
-    p.add_points(1, swell::Kind::Fluid);
+    const swell::Domain domain = domain_with_walls(
+        V(3, 1, 0), {{"side", V(1.9, 0, 0), V(2, 1, 0)}, {"floor", V(0, -1, 0), V(2, 0, 0)}});
+    swell::ParticleStore p = drifting_points(1);
     const double dt = 0.01;
     // From (1.85, 0.004) at (10, -1) m/s to (1.95, -0.006): into the floor,
     // past the side wall's foot without entering it.
@@ -143,6 +147,8 @@ TEST(WallCrossings, AHeldBackPointDoesNotSlideIntoAnotherWall) {
     EXPECT_EQ(walls.total_held_back(), 1);
 }
 
+// The boxes a tank declares hold each of its wall points exactly once and
+// none of the fluid's lattice, open or closed, in 2D and 3D.
 TEST(TankWallRegions, HoldEveryWallPointOnceAndNoFluid) {
     for (const int dim : {2, 3})
         for (const bool open_top : {true, false}) {
