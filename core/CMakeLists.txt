@@ -35,6 +35,7 @@ add_library(swell_core SHARED
   loop/simulation.cpp
   rigid/body_geometry.cpp
   rigid/rigid_coupling.cpp
+  rigid/step_change.cpp
   loop/time_loop.cpp
   loop/interruption.cpp
   loop/run_folder.cpp

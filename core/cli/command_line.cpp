@@ -33,6 +33,10 @@ const std::vector<Option>& options() {
          "print warnings and errors only: no progress and no info lines (log.txt keeps them)"},
         {"--print", nullptr, "print the resolved scene, every default filled in"},
         {"--json", nullptr, "print one JSON object instead of the table"},
+        {"--skins", nullptr,
+         "also report how often a neighbour list kept with a skin of 0.1, 0.2 or 0.5 h "
+         "would have to be rebuilt over the measured steps (a measurement; swell lists every "
+         "step)"},
         {"--threads", "N",
          "OpenMP threads (default: OMP_NUM_THREADS, else every core; a sweep's members: the "
          "cores / --jobs); results do not depend on it"},
@@ -111,12 +115,13 @@ const std::vector<Command>& commands() {
         {"bench",
          "SCENE",
          false,
-         "SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--threads N] [--json]",
+         "SCENE [--steps N] [--warmup N] [--from CHECKPOINT] [--set ...] [--threads N] [--json]\n"
+         "      [--skins]",
          "time N steps (default 50, after 5 unmeasured) without output: points,\n"
          "particle-steps and neighbour interactions per second, the share of\n"
          "each phase",
          "",
-         {"--steps", "--warmup", "--from", "--set", "--threads", "--json", "--help"}},
+         {"--steps", "--warmup", "--from", "--set", "--threads", "--json", "--skins", "--help"}},
         {"validate",
          "SCENE",
          false,
@@ -418,6 +423,8 @@ Arguments parse_command_line(int argc, char** argv) {
             a.print = true;
         else if (name == "--json")
             a.json = true;
+        else if (name == "--skins")
+            a.skins = true;
         else if (name == "--steps")
             a.steps = count(value, "--steps");
         else if (name == "--warmup")

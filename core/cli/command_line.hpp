@@ -21,6 +21,7 @@ struct Arguments {
     std::string out, from, resume;
     std::vector<SetOverride> overrides;
     bool strict = false, quiet = false, print = false, json = false;
+    bool skins = false;  // bench: how often a neighbour list with a skin would be rebuilt
     long long steps = 50, warmup = 5;
     int threads = 0;        // --threads; 0 = the default
     int jobs = 1;           // sweep --jobs

@@ -143,6 +143,7 @@ int run(int argc, char** argv) {
         options.steps = a.steps;
         options.warmup = a.warmup;
         options.from = a.from;
+        options.skins = a.skins;
         const swell::BenchReport report = swell::bench_scene(scene, options);
         if (a.json)
             std::cout << swell::report_json(report).dump(2) << "\n";

@@ -77,13 +77,16 @@ DiffusionConstants<Real> constants_of(const DensityDiffusion& d) {
 }
 
 // The pair loop of pass 1, compiled for each dimension, with and without the
-// viscosity term (a scene pays in the hot loop only for what it uses), and in
-// each precision of the sums.
-template <int Dimension, bool with_viscosity, class Real>
-void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
-                   const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                   const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
-                   Real* factor_out) {
+// viscosity term and the separation rate the CFL step needs (a scene pays in
+// the hot loop only for what it uses), and in each precision of the sums.
+// Returns max_ij u_ij.r_ij / (r_ij^2 + eta^2) over the fluid rows when
+// measured, 0 otherwise.
+template <int Dimension, bool with_viscosity, bool measure_rate, class Real>
+double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
+                     const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                     const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
+                     Real* factor_out) {
+    constexpr bool with_velocities = with_viscosity || measure_rate;
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const VectorColumns a = particles.vector(field::acceleration);
     const Kind* kind = particles.kind();
@@ -96,8 +99,9 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real *rho = in.rho, *m = in.m, *p_over_rho2 = in.p_over_rho2;
     const KernelTable::GradientFactor<Real> gradient_factor = kernel.gradient_factor<Real>();
+    Real largest_rate = 0;
 
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : largest_rate)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (kind[i] != Kind::Fluid) {
             for (int d = 0; d < Dimension; ++d)
@@ -105,17 +109,17 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
             continue;
         }
         const Real xi = x0[i], yi = x1[i], zi = Dimension == 3 ? x2[i] : Real(0);
-        const Real ui = with_viscosity ? u0[i] : Real(0), vi = with_viscosity ? u1[i] : Real(0);
-        const Real wi = with_viscosity && Dimension == 3 ? u2[i] : Real(0);
+        const Real ui = with_velocities ? u0[i] : Real(0), vi = with_velocities ? u1[i] : Real(0);
+        const Real wi = with_velocities && Dimension == 3 ? u2[i] : Real(0);
         const Real pi_over_rho2 = p_over_rho2[i];
         const Real rho_i = with_viscosity ? rho[i] : Real(0);
-        Real ax = 0, ay = 0, az = 0;
+        Real ax = 0, ay = 0, az = 0, rate = 0;
         const std::uint32_t* list = neighbours.begin(static_cast<std::size_t>(i));
         const std::ptrdiff_t count = neighbours.end(static_cast<std::size_t>(i)) - list;
         Real* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
         // Vectorised across neighbours (gathers); the sums are then formed in
         // a fixed order of lanes, the same for any number of threads.
-#pragma omp simd simdlen(lanes) reduction(+ : ax, ay, az)
+#pragma omp simd simdlen(lanes) reduction(+ : ax, ay, az) reduction(max : rate)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const GatherIndex<Real> j = static_cast<GatherIndex<Real>>(list[k]);
             Real dx = xi - x0[j], dy = yi - x1[j];
@@ -125,9 +129,14 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
             const Real f = gradient_factor(std::sqrt(r2));
             factor[k] = f;  // continuity reads it (the positions do not move in between)
             Real s = pi_over_rho2 + p_over_rho2[j];
+            const Real dot = with_velocities ? (ui - u0[j]) * dx + (vi - u1[j]) * dy +
+                                                   (Dimension == 3 ? (wi - u2[j]) * dz : Real(0))
+                                             : Real(0);
+            if constexpr (measure_rate) {
+                const Real separating = dot / (r2 + eta2);
+                rate = separating > rate ? separating : rate;
+            }
             if constexpr (with_viscosity) {
-                const Real dot = (ui - u0[j]) * dx + (vi - u1[j]) * dy +
-                                 (Dimension == 3 ? (wi - u2[j]) * dz : Real(0));
                 // Pi_ij = -alpha c h mu_ij / rho_ij in one division; approaching pairs only.
                 const Real approaching = dot < 0 ? dot : Real(0);
                 s -= two_alpha_c_h * approaching / ((r2 + eta2) * (rho_i + rho[j]));
@@ -141,7 +150,9 @@ void accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         a.c[1][i] = static_cast<double>(ay) + gravity[1];
         if constexpr (Dimension == 3)
             a.c[2][i] = static_cast<double>(az) + gravity[2];
+        largest_rate = rate > largest_rate ? rate : largest_rate;
     }
+    return static_cast<double>(largest_rate);
 }
 
 // One point's continuity sum, sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij, with
@@ -258,28 +269,25 @@ void copy_in_single(const std::array<ColumnCopy, capacity>& columns, std::size_t
             to[c][i] = static_cast<float>(from[c][i]);
 }
 
-template <int Dimension, class Real>
-void run_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
-                       const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                       const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
-                       Real* factor) {
-    if (viscosity.alpha > 0)
-        accelerations<Dimension, true>(particles, neighbours, kernel, gravity, viscosity, in,
-                                       factor);
-    else
-        accelerations<Dimension, false>(particles, neighbours, kernel, gravity, viscosity, in,
-                                        factor);
-}
-
 template <class Real>
-void run_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
-                       const KernelTable& kernel, const Eigen::Vector3d& gravity,
-                       const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
-                       Real* factor) {
-    if (particles.dimension() == 3)
-        run_accelerations<3>(particles, neighbours, kernel, gravity, viscosity, in, factor);
-    else
-        run_accelerations<2>(particles, neighbours, kernel, gravity, viscosity, in, factor);
+double run_accelerations(ParticleStore& particles, const NeighbourList& neighbours,
+                         const KernelTable& kernel, const Eigen::Vector3d& gravity,
+                         const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
+                         Real* factor, bool measure_rate) {
+    auto run = [&]<int Dimension, bool viscous, bool measured>() {
+        return accelerations<Dimension, viscous, measured>(particles, neighbours, kernel, gravity,
+                                                           viscosity, in, factor);
+    };
+    auto with_rate = [&]<int Dimension, bool viscous>() {
+        return measure_rate ? run.template operator()<Dimension, viscous, true>()
+                            : run.template operator()<Dimension, viscous, false>();
+    };
+    auto in_dimension = [&]<bool viscous>() {
+        return particles.dimension() == 3 ? with_rate.template operator()<3, viscous>()
+                                          : with_rate.template operator()<2, viscous>();
+    };
+    return viscosity.alpha > 0 ? in_dimension.template operator()<true>()
+                               : in_dimension.template operator()<false>();
 }
 
 template <class Real>
@@ -327,13 +335,15 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
     const ConstVectorColumns u = std::as_const(particles).vector(field::velocity);
     const double* m = particles.scalar(field::mass);
     const bool viscous = viscosity.alpha > 0;
+    const bool with_velocities = viscous || terms.measure_separation_rate;
     terms.precision = precision;
 
     if (precision == Precision::Double) {
         terms.gradient_factor.resize(neighbours.pair_count());
         const ForceArrays<double> in{{x.c[0], x.c[1], x.c[2]}, {u.c[0], u.c[1], u.c[2]}, rho, m, q};
-        run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
-                          terms.gradient_factor.data());
+        terms.separation_rate =
+            run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
+                              terms.gradient_factor.data(), terms.measure_separation_rate);
         return;
     }
     if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
@@ -346,7 +356,7 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
     std::size_t count = 0;
     for (int d = 0; d < particles.dimension(); ++d) {
         columns[count++] = {&c.position[d], x.c[d]};
-        if (viscous)
+        if (with_velocities)
             columns[count++] = {&c.velocity[d], u.c[d]};
     }
     columns[count++] = {&c.pressure_over_density2, q};
@@ -357,14 +367,15 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
     ForceArrays<float> in{};
     for (int d = 0; d < particles.dimension(); ++d) {
         in.x[d] = c.position[d].data();
-        in.u[d] = viscous ? c.velocity[d].data() : nullptr;
+        in.u[d] = with_velocities ? c.velocity[d].data() : nullptr;
     }
     in.p_over_rho2 = c.pressure_over_density2.data();
     in.m = c.mass.data();
     in.rho = viscous ? c.density.data() : nullptr;
     terms.gradient_factor_single.resize(neighbours.pair_count());
-    run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
-                      terms.gradient_factor_single.data());
+    terms.separation_rate =
+        run_accelerations(particles, neighbours, kernel, gravity, viscosity, in,
+                          terms.gradient_factor_single.data(), terms.measure_separation_rate);
 }
 
 void compute_density_rates(ParticleStore& particles, const NeighbourList& neighbours,

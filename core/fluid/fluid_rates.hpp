@@ -85,6 +85,12 @@ struct PairTerms {
     std::vector<float> gradient_factor_single;
     SinglePrecisionCopies single;
     Precision precision = Precision::Double;  // of this step's forces pass
+    // Asked by the caller of pass 1: max_ij u_ij.r_ij / (r_ij^2 + eta^2),
+    // eta^2 = 0.01 h^2, over the fluid rows (positive for separating pairs;
+    // 0 when none separate), the viscous term of DualSPHysics's CFL step.
+    // Measured only when asked, so that a fixed step does not pay for it.
+    bool measure_separation_rate = false;
+    double separation_rate = 0;
 };
 
 // Pass 1, for every fluid point i:

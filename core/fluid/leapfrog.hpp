@@ -19,8 +19,13 @@
 
 namespace swell {
 
-// Fluid points: u(t - tau/2) -> u(t + tau/2) in "velocity_half".
-void kick(ParticleStore& particles, double dt, bool first_step);
+// Fluid points: u(t - tau'/2) -> u(t + tau/2) in "velocity_half", where
+// tau' = previous_dt is the step that brought the points to t:
+//   u(t + tau/2) = u(t - tau'/2) + a(t) (tau' + tau)/2,
+// the leapfrog for a step that changes (step_rule "cfl"), which moves a point
+// under a constant force exactly along its parabola whatever the steps; with
+// tau' = tau it is the kick above.
+void kick(ParticleStore& particles, double previous_dt, double dt, bool first_step);
 // Fluid points: position, density and full-step velocity; wall points: density;
 // ghosts: position, with their frozen velocity_half.
 void drift(ParticleStore& particles, double dt);

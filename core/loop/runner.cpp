@@ -65,7 +65,11 @@ TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
     const auto limits = simulation.step_limits();
     const double limit = std::min(limits.acoustic, limits.force);
     std::ostringstream m;
-    if (simulation.time_step() > limit) {
+    if (simulation.adaptive_steps()) {
+        m << "time step by the CFL rule (/time/step_rule \"cfl\"), at most "
+          << simulation.time_step() << " s; the limits now: " << limits.text;
+        check.note = m.str();
+    } else if (simulation.time_step() > limit) {
         m << "/time/step " << simulation.time_step() << " s exceeds the stability limit " << limit
           << " s (" << limits.text << ")";
         if (strict)

@@ -76,6 +76,8 @@ SceneSettings read_scene_settings(const Json& s) {
     out.gravity = vector3(s["gravity"]);
     out.step = s["time"]["step"].get<double>();
     out.end = s["time"]["end"].get<double>();
+    out.cfl_steps = s["time"]["step_rule"] == "cfl";
+    out.cfl = s["time"]["cfl"].get<double>();
     out.min_density_ratio = s["checks"]["min_density_ratio"].get<double>();
     out.max_density_ratio = s["checks"]["max_density_ratio"].get<double>();
     out.sort_every = s["performance"]["sort_every"].get<int>();

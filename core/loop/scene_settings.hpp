@@ -70,7 +70,9 @@ struct BodySettings {
 struct SceneSettings {
     Eigen::Vector3d domain_min = Eigen::Vector3d::Zero(), domain_max = Eigen::Vector3d::Zero();
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
-    double step = 0, end = 0;                                 // /time
+    double step = 0, end = 0;  // /time
+    bool cfl_steps = false;    // /time/step_rule "cfl"
+    double cfl = 0.2;
     double min_density_ratio = 0.5, max_density_ratio = 1.5;  // /checks
     int sort_every = 20;                                      // /performance
     std::optional<FluidSettings> fluid;                       // absent without /fluid

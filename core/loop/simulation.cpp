@@ -53,7 +53,10 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
     domain_.min = settings.domain_min;
     domain_.max = settings.domain_max;
     gravity_ = settings.gravity;
-    dt_ = settings.step;
+    dt_ = fixed_dt_ = previous_dt_ = settings.step;
+    cfl_steps_ = settings.cfl_steps;
+    cfl_ = settings.cfl;
+    pair_terms_.measure_separation_rate = cfl_steps_;
     end_time_ = settings.end;
     min_density_ratio_ = settings.min_density_ratio;
     max_density_ratio_ = settings.max_density_ratio;
@@ -214,6 +217,8 @@ void Simulation::list_phases() {
     if (fluid_) {
         phases_.push_back("neighbour search");
         phases_.push_back("fluid forces");
+        if (cfl_steps_)
+            phases_.push_back("time step");
         if (!bodies_.empty())
             phases_.push_back("body loads");
         for (const auto& b : bodies_)

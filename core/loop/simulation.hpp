@@ -88,7 +88,9 @@ class Simulation {
     bool finished() const { return time_ >= end_time_ - 1e-12 * end_time_; }
 
     double time() const { return time_; }
+    // The last step taken, or the one being taken (step_rule "cfl" changes it).
     double time_step() const { return dt_; }
+    bool adaptive_steps() const { return cfl_steps_; }
     double end_time() const { return end_time_; }
     std::int64_t steps() const { return step_; }
     const ParticleStore& particles() const { return particles_; }
@@ -156,6 +158,7 @@ class Simulation {
     void apply_boundaries_before_forces();
     void find_neighbours();
     void compute_forces();
+    void choose_time_step();
     void compute_body_loads();
     void update_controllers();
     void integrate_bodies();
@@ -164,6 +167,7 @@ class Simulation {
     void compute_density_rates();
     void drift();
     void apply_boundaries_after_integration();
+    void advance_clock();
     void call_boundaries(const char* phase, void (BoundaryCondition::*call)(StepContext&));
     void check_health();
     void check_bodies_inside() const;
@@ -187,6 +191,16 @@ class Simulation {
     PhaseClock clock_;
     double dt_ = 0, end_time_ = 0, time_ = 0;
     std::int64_t step_ = 0;
+    // /time/step_rule "cfl": each step from the state, no longer than fixed_dt_.
+    bool cfl_steps_ = false;
+    double cfl_ = 0.2, fixed_dt_ = 0;
+    double previous_dt_ = 0;   // the step that brought the points to time_
+    double first_cfl_dt_ = 0;  // this run's first CFL step, against which a collapse is judged
+    // A fixed step's time is origin + (step - origin step) tau, not a running
+    // sum, so that t = 1.5 is hit exactly; the origin is (0, 0) unless a
+    // checkpoint's time is not a whole number of these steps.
+    std::int64_t origin_step_ = 0;
+    double origin_time_ = 0;
     double min_density_ratio_ = 0.5, max_density_ratio_ = 1.5;
     bool domain_open_ = false;
 };

@@ -64,7 +64,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file, const Json&
     h["scene"] = scene;
     h["time"] = time_;
     h["step"] = step_;
-    h["time_step"] = dt_;
+    h["time_step"] = previous_dt_;  // the last step taken, which the next kick needs
     h["dimension"] = particles_.dimension();
     h["points"] = particles_.size();
     h["next_id"] = particles_.next_id();
@@ -204,6 +204,18 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
 
         time_ = h.at("time").get<double>();
         step_ = h.at("step").get<std::int64_t>();
+        // The step that brought the state to its time: the next kick starts
+        // from half of it (a run continued under a step of its own, fixed or
+        // CFL, moves its half-step velocities the way a changing step does).
+        const double saved_dt = h.at("time_step").get<double>();
+        if (!(saved_dt > 0) || !std::isfinite(saved_dt))
+            throw refuse("its time step is " + Json(saved_dt).dump() + ", not a positive number");
+        previous_dt_ = saved_dt;
+        dt_ = cfl_steps_ ? saved_dt : fixed_dt_;
+        first_cfl_dt_ = 0;
+        const bool whole_steps = time_ == static_cast<double>(step_) * fixed_dt_;
+        origin_step_ = whole_steps ? 0 : step_;
+        origin_time_ = whole_steps ? 0.0 : time_;
         const Json& l = h.at("point_ledger");
         ledger_ = PointLedger{l.at("spawned"), l.at("to_fluid"), l.at("to_ghost"), l.at("removed")};
         // Leaks are counted per run, as the tracking error is: from 0 after --from.

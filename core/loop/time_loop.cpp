@@ -14,6 +14,7 @@
 #include "loop/simulation.hpp"
 #include "plugin/finite_outputs.hpp"
 #include "rigid/rigid_coupling.hpp"
+#include "rigid/step_change.hpp"
 #include "walls/wall_contact.hpp"
 
 namespace swell {
@@ -41,6 +42,7 @@ void Simulation::step() {
     apply_boundaries_before_forces();  // 1. spawn, convert and remove points
     find_neighbours();                 // 2. cell lists over all points
     compute_forces();                  // 3. pressure from density, fluid accelerations at t
+    choose_time_step();                // 3b. tau: fixed, or from the state (step_rule "cfl")
     compute_body_loads();              // 4. the fluid's force and torque on each body, weight
     update_controllers();              // 5. forces at body-fixed points
     integrate_bodies();                // 6a. bodies to t + tau; their points' half-step velocities
@@ -48,9 +50,17 @@ void Simulation::step() {
     compute_density_rates();           // 6c. continuity with the half-step velocities
     drift();  // 6d. positions and densities to t + tau; rigid points follow
     apply_boundaries_after_integration();  // wrap periodic axes, follow moving layers
+    advance_clock();                       // t + tau; this tau is the next kick's tau'
+    check_health();                        // 7. stop on NaN, density out of band, lost points
+}
+
+void Simulation::advance_clock() {
     ++step_;
-    time_ = static_cast<double>(step_) * dt_;  // not a running sum: t = 1.5 is hit exactly
-    check_health();                            // 7. stop on NaN, density out of band, lost points
+    previous_dt_ = dt_;
+    if (cfl_steps_)
+        time_ += dt_;
+    else  // not a running sum: t = 1.5 is hit exactly
+        time_ = origin_time_ + static_cast<double>(step_ - origin_step_) * dt_;
 }
 
 std::string Simulation::where() const {
@@ -150,6 +160,64 @@ void Simulation::compute_forces() {
                           pair_terms_, fluid_->precision);
 }
 
+// DualSPHysics's variable step (JSphCpu::DtVariable), from the accelerations
+// at t and this step's pairs: the force limit sqrt(h/|a|max) and the acoustic
+// one h/(max(c0, 10|u|max) + h max_ij u_ij.r_ij/(r_ij^2 + eta^2)), times the
+// Courant number, over the fluid points. Taken after the forces and before
+// anything that uses the step (controllers, bodies, kick, drift, the
+// boundaries after integration; those before the forces saw the last step).
+void Simulation::choose_time_step() {
+    if (!cfl_steps_ || !fluid_) {
+        dt_ = fixed_dt_;
+        return;
+    }
+    PhaseTimer timer(clock_, "time step");
+    const int dim = particles_.dimension();
+    const ConstVectorColumns u = std::as_const(particles_).vector(field::velocity);
+    const ConstVectorColumns a = std::as_const(particles_).vector(field::acceleration);
+    const Kind* kind = particles_.kind();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
+    double u2_max = 0, a2_max = 0;
+#pragma omp parallel for schedule(static) reduction(max : u2_max, a2_max)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (kind[i] != Kind::Fluid)
+            continue;
+        double u2 = 0, a2 = 0;
+        for (int d = 0; d < dim; ++d) {
+            u2 += u.c[d][i] * u.c[d][i];
+            a2 += a.c[d][i] * a.c[d][i];
+        }
+        u2_max = std::max(u2_max, u2);
+        a2_max = std::max(a2_max, a2);
+    }
+    const double h = fluid_->h, c0 = fluid_->sound_speed;
+    const double u_max = std::sqrt(u2_max), a_max = std::sqrt(a2_max);
+    const double rate = pair_terms_.separation_rate;
+    const double by_force = a_max > 0 ? std::sqrt(h / a_max) : INFINITY;
+    const double by_sound = h / (std::max(c0, 10 * u_max) + h * rate);
+    const double dt = std::min(cfl_ * std::min(by_force, by_sound), fixed_dt_);
+    auto state = [&] {
+        std::ostringstream m;
+        m << "|a|max = " << a_max << " m/s^2, |u|max = " << u_max
+          << " m/s, max u_ij.r_ij/(r_ij^2 + eta^2) = " << rate << " 1/s";
+        return m.str();
+    };
+    if (!std::isfinite(dt) || !(dt > 0))
+        throw RunError(where() + "the CFL time step is " + Json(dt).dump() + " s (" + state() +
+                       "); likely cause: the fluid blew up");
+    if (first_cfl_dt_ == 0)
+        first_cfl_dt_ = dt;
+    else if (dt < 1e-3 * first_cfl_dt_)
+        throw RunError(where() + "the CFL time step fell to " + Json(dt).dump() +
+                       " s, below a thousandth of this run's first (" + Json(first_cfl_dt_).dump() +
+                       " s): " + state() +
+                       "; likely cause: the fluid is blowing up (points driven together, a "
+                       "pressure spike at a wall or a body)");
+    // The last step ends at /time/end (a benchmark runs past it: no cut there).
+    const double left = end_time_ - time_;
+    dt_ = left > 0 && left < dt ? left : dt;
+}
+
 void Simulation::compute_body_loads() {
     if (bodies_.empty())
         return;
@@ -235,6 +303,8 @@ void Simulation::integrate_bodies() {
                            format_vector(b.fluid_loads.force) +
                            " N); likely cause: the fluid blew up, the time step " +
                            Json(dt_).dump() + " s may be too long");
+        if (b.started && previous_dt_ != dt_)
+            move_half_step_velocities(b.state, loads, previous_dt_, dt_);
         const CallSite here = site("rigid integration");
         b.report = call_plugin(b.integrator_origin, here,
                                [&] { return b.integrator->step(b.state, loads, dt_, !b.started); });
@@ -282,7 +352,7 @@ void Simulation::kick_velocities() {
     if (!fluid_)
         return;
     PhaseTimer timer(clock_, "integration");
-    kick(particles_, dt_, step_ == 0);
+    kick(particles_, previous_dt_, dt_, step_ == 0);
 }
 
 void Simulation::compute_density_rates() {

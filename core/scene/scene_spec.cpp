@@ -217,12 +217,25 @@ std::vector<ParameterSpec> make_scene_members() {
         plugin_list("boundaries", "boundary")
             .default_value(Json::array())
             .describe("boundary conditions (periodic axes, inflow, outflow, ...)"),
-        object("time",
-               {
-                   number("step").greater_than(0).unit_of("s").describe("time step tau"),
-                   number("end").greater_than(0).unit_of("s").describe(
-                       "simulated time at which the run stops"),
-               })
+        object(
+            "time",
+            {
+                number("step").greater_than(0).unit_of("s").describe(
+                    "time step tau; under step_rule 'cfl' the longest step allowed"),
+                number("end").greater_than(0).unit_of("s").describe(
+                    "simulated time at which the run stops"),
+                choice("step_rule", {"fixed", "cfl"})
+                    .default_value("fixed")
+                    .describe("'fixed': every step is /time/step (the paper's tau); 'cfl': each "
+                              "step from the state after its forces, DualSPHysics's rule tau = "
+                              "cfl min(sqrt(h/|a|max), h/(max(c0, 10|u|max) + h max_ij(u_ij.r_ij/"
+                              "(r_ij^2 + 0.01 h^2)))) over the fluid points and their pairs, no "
+                              "longer than /time/step and cut to end at /time/end; the run stops "
+                              "if it falls below a thousandth of its first step"),
+                number("cfl").default_value(0.2).greater_than(0).at_most(1).describe(
+                    "the Courant number of step_rule 'cfl' (DualSPHysics's default "
+                    "0.2)"),
+            })
             .describe("time stepping"),
         object("output",
                {

@@ -2,6 +2,7 @@
 // truncated, foreign or unfitting file is refused with a clear message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,8 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-swell::LoadedScene load(const std::string& file) {
-    return swell::load_scene(SWELL_SOURCE_DIR "/" + file, {});
+swell::LoadedScene load(const std::string& file,
+                        const std::vector<swell::SetOverride>& overrides = {}) {
+    return swell::load_scene(SWELL_SOURCE_DIR "/" + file, overrides);
 }
 
 fs::path temporary(const std::string& name) {
@@ -101,6 +103,41 @@ TEST_P(Restart, ContinuesBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(HeldAndControlled, Restart, ::testing::Values(20, 80));
+
+// The same with the CFL step (/time/step_rule "cfl"): the checkpoint holds
+// the last step taken, from which the next kick starts, so the restarted run
+// chooses the same steps and ends on the same bits. The ceiling is above
+// what the rule gives, so that every step is the rule's own.
+TEST(RestartWithCflSteps, ContinuesBitForBit) {
+    auto scene = load("tests/scenes/channel_body_2d.json",
+                      {{"/time/step_rule", "cfl"}, {"/time/step", 0.005}});
+    swell::Simulation whole(scene);
+    std::vector<double> steps;
+    while (!whole.finished()) {
+        whole.step();
+        steps.push_back(whole.time_step());
+    }
+    // The steps change from step to step and stay under the ceiling; the last one ends the run.
+    ASSERT_GT(steps.size(), 20u);
+    EXPECT_NE(steps[5], steps[15]);
+    EXPECT_LT(*std::max_element(steps.begin(), steps.end()), 0.005);
+    EXPECT_DOUBLE_EQ(whole.time(), 0.06);
+
+    const fs::path file = temporary("restart_cfl.checkpoint");
+    const std::int64_t at =
+        static_cast<std::int64_t>(steps.size()) / 2;  // the body is free by then
+    {
+        swell::Simulation first(scene);
+        while (first.steps() < at)
+            first.step();
+        first.write_checkpoint(file, scene.resolved);
+    }
+    swell::Simulation second(scene);
+    second.restore_checkpoint(swell::read_checkpoint_file(file), file.string());
+    while (!second.finished())
+        second.step();
+    expect_identical(whole, second);
+}
 
 // Determinism: every sum runs over a point's neighbours in cell order and the
 // vectorised reductions combine their lanes in a fixed order, so the number of

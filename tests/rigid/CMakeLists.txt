@@ -3,6 +3,7 @@ add_executable(rigid_tests
   omelyan_leapfrog_test.cpp
   quaternion_rk4_test.cpp
   shared_motion_test.cpp
+  step_change_test.cpp
   plugin_test.cpp)
 target_include_directories(rigid_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(rigid_tests PRIVATE swell_core GTest::gtest_main)
