@@ -93,6 +93,15 @@ void WallCrossings::count(ParticleStore& particles, const Domain& domain, double
                 }
                 p0[d] = p1[d] - u_half.c[d][i] * dt;
             }
+            // Almost every path lies wholly on the far side of some face of
+            // the box: it cannot reach the open box, and path_entry (a call
+            // and two divisions an axis) would say so.
+            bool apart = false;
+            for (int d = 0; d < dim; ++d)
+                apart = apart || std::max(p0[d], p1[d]) <= wall.min[d] ||
+                        std::min(p0[d], p1[d]) >= wall.max[d];
+            if (apart)
+                continue;
             const std::optional<BoxEntry> e = path_entry(p0, p1, wall.min, wall.max, dim);
             if (!e)
                 continue;
