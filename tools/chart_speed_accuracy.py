@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Speed against accuracy for the dam break: the surge front's largest error
 over T in [0.5, 3] against the run's wall time, across spacing, time step,
-kernel, precision of the pair sums (hollow markers: single) and 2D against 3D; the error against Martin & Moyce (1952) on the left,
+kernel, precision of the pair sums (hollow markers: single), the fixed step
+against the CFL step (/time/step_rule "cfl", DualSPHysics's rule) and 2D
+against 3D; the error against Martin & Moyce (1952) on the left,
 against the finest run (2D cubic a/50, the converged answer of the model) on
 the right. The left panel is bounded below by what the model leaves out (the
 gate, the floor's friction: docs/decisions.md), the right one shows what each
@@ -39,7 +41,12 @@ CONFIGS = [
                                       "/fluid/spacing=0.002", "/time/step=0.00002"]),
     ("2D cubic a/25, single", 2, ["/fluid/precision=single"]),
     ("2D cubic a/50, single", 2, ["/fluid/spacing=0.002", "/time/step=0.00002", "/fluid/precision=single"]),
+    ("2D cubic a/25, CFL 0.2", 2, ["/time/step_rule=cfl", "/time/step=0.001"]),
+    ("2D cubic a/50, CFL 0.2", 2, ["/fluid/spacing=0.002", "/time/step_rule=cfl", "/time/step=0.001"]),
+    ("2D cubic a/50, CFL 0.4", 2, ["/fluid/spacing=0.002", "/time/step_rule=cfl", "/time/cfl=0.4",
+                                   "/time/step=0.001"]),
     ("3D cubic a/10", 3, ["/time/end=0.215"]),
+    ("3D cubic a/10, CFL 0.2", 3, ["/time/end=0.215", "/time/step_rule=cfl", "/time/step=0.001"]),
     ("3D cubic a/15", 3, ["/fluid/spacing=0.006667", "/time/step=0.0000667", "/time/end=0.215"]),
     ("3D cubic a/15, single", 3, ["/fluid/spacing=0.006667", "/time/step=0.0000667", "/time/end=0.215",
                                   "/fluid/precision=single"]),
@@ -126,6 +133,8 @@ def plot(rows, out, threads):
     fig, (ax, bx) = chart_common.two_panels()
     for k, r in enumerate(rows):  # one colour per configuration in both panels
         marker = "o" if r["dimension"] == 2 else "s"
+        if "CFL" in r["label"]:  # triangles: the CFL step
+            marker = "^" if r["dimension"] == 2 else "v"
         style = chart_common.style(k, r["label"])
         ax.semilogx(r["wall_seconds"], 100 * r["max_front_error"], marker, label=r["label"], **style)
         if r["label"] != REFERENCE:

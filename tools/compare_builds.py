@@ -33,7 +33,8 @@ import sys
 
 
 def bench(build, threads, arguments):
-    """One `swell bench --json` run: (particle-steps per second, {phase: share %})."""
+    """One `swell bench --json` run: (particle-steps per second, {phase: share %},
+    wall seconds per simulated second or None where the build does not report it)."""
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     binary, *own = shlex.split(build)
     done = subprocess.run([binary, "bench"] + arguments + own + ["--json"], env=env,
@@ -43,7 +44,8 @@ def bench(build, threads, arguments):
     report = json.loads(done.stdout)
     wall = report["wall_seconds"]
     shares = {phase: 100 * seconds / wall for phase, seconds in report["phase_seconds"].items()}
-    return report["particle_steps_per_second"], shares
+    return (report["particle_steps_per_second"], shares,
+            report.get("wall_seconds_per_simulated_second"))
 
 
 def main():
@@ -62,10 +64,13 @@ def main():
 
     speeds = {b: [] for b in args.build}
     shares = {b: {} for b in args.build}
+    costs = {b: [] for b in args.build}  # wall s per simulated s: the CFL step changes it
     for _ in range(args.runs):
         for b in args.build:
-            speed, phase_shares = bench(b, args.threads, arguments)
+            speed, phase_shares, cost = bench(b, args.threads, arguments)
             speeds[b].append(speed)
+            if cost:
+                costs[b].append(cost)
             for phase, share in phase_shares.items():
                 shares[b].setdefault(phase, []).append(share)
 
@@ -77,6 +82,10 @@ def main():
         median = statistics.median(runs)
         print(f"{b}\n  particle-steps/s: median {median:.3g}, best {runs[-1]:.3g}, "
               f"ratio of medians {median / reference:.2f}; runs {' '.join(f'{s:.3g}' for s in runs)}")
+        if costs[b] and costs[args.build[0]]:
+            cost = statistics.median(costs[b])
+            print(f"  wall s per simulated s: median {cost:.4g}, "
+                  f"speed-up per simulated second {statistics.median(costs[args.build[0]]) / cost:.2f}")
         typical = sorted(((statistics.median(v), p) for p, v in shares[b].items()), reverse=True)
         print("  phase shares (medians): " +
               ", ".join(f"{p} {s:.0f}%" for s, p in typical if s >= 1))
