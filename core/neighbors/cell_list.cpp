@@ -118,12 +118,15 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
     rank_.resize(n);
     for (int d = 0; d < 3; ++d)
         sorted_position_[d].resize(n);
+    sorted_is_wall_.resize(n);
+    const Kind* kind = particles.kind();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < count; ++k) {
         const std::uint32_t i = sorted_[static_cast<std::size_t>(k)];
         rank_[i] = static_cast<std::uint32_t>(k);
         for (int d = 0; d < 3; ++d)
             sorted_position_[d][static_cast<std::size_t>(k)] = wrapped_[d][i];
+        sorted_is_wall_[static_cast<std::size_t>(k)] = kind[i] == Kind::Wall ? 1u : 0u;
     }
 }
 
@@ -248,7 +251,7 @@ int CellList::runs_around(std::size_t i, Run* runs) const {
 // distance tests, which the compiler vectorises (no branch, no dependence
 // between candidates), then a branch-free compaction (every index is written,
 // and the write position moves on only for a neighbour).
-template <int Dimension>
+template <int Dimension, bool without_walls>
 std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
                                       std::vector<std::uint32_t>& storage, std::size_t used) const {
     std::size_t candidates = 0;
@@ -289,6 +292,10 @@ std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
                 r2 = _mm512_fmadd_pd(dz, dz, r2);
             }
             __mmask8 near = _mm512_mask_cmp_pd_mask(in_run, r2, vr2, _CMP_LT_OQ);
+            if constexpr (without_walls)
+                near = _mm256_mask_cmpeq_epi32_mask(
+                    near, _mm256_maskz_loadu_epi32(in_run, sorted_is_wall_.data() + first),
+                    _mm256_setzero_si256());
             if (self_rank >= first && self_rank < first + 8)
                 near = static_cast<__mmask8>(near & ~(1u << (self_rank - first)));
             // Packed in a register and stored whole (the storage has the slack):
@@ -302,6 +309,7 @@ std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
 #else
     constexpr std::size_t block = 64;
     alignas(64) std::uint32_t near[block];
+    const std::uint32_t* is_wall = sorted_is_wall_.data();
     for (int r = 0; r < count; ++r) {
         const Run& run = runs[r];
         const double sx = xi + run.shift[0], sy = yi + run.shift[1], sz = zi + run.shift[2];
@@ -320,6 +328,8 @@ std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
                     r2 += dz * dz;
                 }
                 near[t] = r2 < radius2 ? 1u : 0u;
+                if constexpr (without_walls)
+                    near[t] &= 1u - is_wall[first + t];
             }
             const std::uint32_t* index = sorted_.data() + first;
             const std::size_t self = self_rank - first;  // wraps to huge when not in this block
@@ -334,12 +344,14 @@ std::size_t CellList::write_from_runs(std::size_t i, const Run* runs, int count,
 }
 
 std::size_t CellList::write_neighbours(std::size_t i, std::vector<std::uint32_t>& storage,
-                                       std::size_t used) const {
+                                       std::size_t used, bool without_walls) const {
     Run runs[27];
     const int count = runs_around(i, runs);
     if (dimension_ == 3)
-        return write_from_runs<3>(i, runs, count, storage, used);
-    return write_from_runs<2>(i, runs, count, storage, used);
+        return without_walls ? write_from_runs<3, true>(i, runs, count, storage, used)
+                             : write_from_runs<3, false>(i, runs, count, storage, used);
+    return without_walls ? write_from_runs<2, true>(i, runs, count, storage, used)
+                         : write_from_runs<2, false>(i, runs, count, storage, used);
 }
 
 void CellList::append_neighbours(std::size_t i, std::vector<std::uint32_t>& out) const {

@@ -90,8 +90,10 @@ class CellList {
     // the rest is scratch (its size is a capacity, grown as needed, never
     // shrunk): returns the new count of entries in use. What the search loop
     // calls, so that a buffer reused every step is not cleared and refilled.
+    // With without_walls, wall points are left out (a wall's row: see
+    // NeighbourList::build).
     std::size_t write_neighbours(std::size_t i, std::vector<std::uint32_t>& storage,
-                                 std::size_t used) const;
+                                 std::size_t used, bool without_walls = false) const;
 
     // The points in cell order: the permutation that makes the store's memory
     // follow space (ParticleStore::permute), so neighbours sit close in memory.
@@ -121,7 +123,7 @@ class CellList {
     };
     // The runs around point i; returns how many (at most 27).
     int runs_around(std::size_t i, Run* runs) const;
-    template <int Dimension>
+    template <int Dimension, bool without_walls>
     std::size_t write_from_runs(std::size_t i, const Run* runs, int count,
                                 std::vector<std::uint32_t>& storage, std::size_t used) const;
     // Entries past the last neighbour that a search may write (a whole vector
@@ -141,6 +143,9 @@ class CellList {
     std::vector<std::uint32_t> fill_;             // scratch of build(), kept to avoid allocating
     std::array<std::vector<double>, 3> wrapped_;  // scratch of build(): positions wrapped
     std::array<std::vector<double>, 3> sorted_position_;  // the same in cell order
+    // In cell order, 1 for a wall point and 0 for any other (32 bits: one
+    // AVX-512 load and compare per 8 candidates, as their indices).
+    std::vector<std::uint32_t> sorted_is_wall_;
 };
 
 }  // namespace swell

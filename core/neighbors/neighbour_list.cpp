@@ -35,7 +35,7 @@ void NeighbourList::build(const CellList& cells, const ParticleStore& particles,
         for (std::size_t i = first; i < last; ++i) {
             first_pair_[i] = used;
             if (rows[static_cast<int>(kind[i])])
-                used = cells.write_neighbours(i, buffer, used);
+                used = cells.write_neighbours(i, buffer, used, kind[i] == Kind::Wall);
         }
         for (std::size_t i = first; i < last; ++i)
             row_[i] = buffer.data() + first_pair_[i];

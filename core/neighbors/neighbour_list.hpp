@@ -22,6 +22,11 @@ class NeighbourList {
   public:
     // Lists the neighbours of every point whose kind has rows[kind] set
     // (others get an empty row), from `cells` as last built over `particles`.
+    // A wall's row holds no other wall: no phase reads a wall-wall pair (the
+    // extrapolated walls read only fluid; in continuity a wall-wall term
+    // is (u_i - u_j) . grad W = 0 between walls that share their velocity, and
+    // walls never move: DualSPHysics skips these pairs too). At a floor a
+    // wall's neighbours are a third to a half walls.
     void build(const CellList& cells, const ParticleStore& particles,
                const std::array<bool, kind_count>& rows);
 

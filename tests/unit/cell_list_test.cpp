@@ -376,3 +376,43 @@ TEST(NeighbourList, ReusedBuffersHoldOnlyTheLatestPairsNumberedRowAfterRow) {
     }
     EXPECT_EQ(next, list.pair_count());
 }
+
+// A wall's row lists no other wall (no phase reads such a pair); every other
+// row, and a wall's non-wall neighbours, are the brute force's. Run in 2D and
+// 3D, with a third of the points walls, so that both the AVX-512 and the
+// portable search meet walls among their candidates.
+TEST(NeighbourList, AWallsRowHoldsNoOtherWall) {
+    for (int dim : {2, 3}) {
+        const Domain domain = box(dim);
+        const double radius = dim == 3 ? 0.12 : 0.06;
+        ParticleStore store = random_points(domain, 3000, 11);
+        swell::Kind* kind = store.kind();
+        for (std::size_t i = 0; i < store.size(); i += 3)
+            kind[i] = swell::Kind::Wall;
+        CellList cells;
+        swell::NeighbourList list;
+        std::array<bool, swell::kind_count> rows{};
+        rows.fill(true);
+        cells.build(store, domain, radius);
+        list.build(cells, store, rows);
+
+        std::size_t expected_pairs = 0, wall_wall_left_out = 0;
+        for (const auto& [pair, offset] : brute_force(store, domain, radius)) {
+            const bool wall_wall =
+                kind[pair.first] == swell::Kind::Wall && kind[pair.second] == swell::Kind::Wall;
+            wall_wall_left_out += wall_wall ? 1 : 0;
+            expected_pairs += wall_wall ? 0 : 1;
+        }
+        ASSERT_GT(wall_wall_left_out, 0u);
+        EXPECT_EQ(list.pair_count(), expected_pairs) << dim << "D";
+        std::size_t walls_in_fluid_rows = 0;
+        for (std::size_t i = 0; i < store.size(); ++i)
+            for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it) {
+                if (kind[i] == swell::Kind::Wall)
+                    EXPECT_NE(kind[*it], swell::Kind::Wall) << "pair (" << i << ", " << *it << ")";
+                else
+                    walls_in_fluid_rows += kind[*it] == swell::Kind::Wall ? 1 : 0;
+            }
+        EXPECT_GT(walls_in_fluid_rows, 0u);
+    }
+}
