@@ -349,6 +349,17 @@ TEST(CellList, FollowingTheCellOrderEqualsRebuilding) {
 // list exactly its pairs (nothing left over from the first), and the pairs'
 // numbering (first_pair, where the forces pass leaves F(r) for continuity) must
 // run row after row without gaps.
+namespace {
+// Lists every point's row from `cells` built over `store` (rows for every kind).
+void list_all_rows(swell::NeighbourList& list, CellList& cells, const ParticleStore& store,
+                   const Domain& domain, double radius) {
+    std::array<bool, swell::kind_count> rows{};
+    rows.fill(true);
+    cells.build(store, domain, radius);
+    list.build(cells, store, rows);
+}
+}  // namespace
+
 TEST(NeighbourList, ReusedBuffersHoldOnlyTheLatestPairsNumberedRowAfterRow) {
     const Domain domain = box(3);
     const double radius = 0.12;
@@ -356,13 +367,9 @@ TEST(NeighbourList, ReusedBuffersHoldOnlyTheLatestPairsNumberedRowAfterRow) {
     const ParticleStore sparse = random_points(domain, 1500, 8);
     CellList cells;
     swell::NeighbourList list;
-    std::array<bool, swell::kind_count> rows{};
-    rows.fill(true);
-    cells.build(dense, domain, radius);
-    list.build(cells, dense, rows);
+    list_all_rows(list, cells, dense, domain, radius);
     const std::size_t dense_pairs = list.pair_count();
-    cells.build(sparse, domain, radius);
-    list.build(cells, sparse, rows);
+    list_all_rows(list, cells, sparse, domain, radius);
     ASSERT_LT(list.pair_count(), dense_pairs);
 
     const NeighbourMap expected = brute_force(sparse, domain, radius);
@@ -391,10 +398,7 @@ TEST(NeighbourList, AWallsRowHoldsNoOtherWall) {
             kind[i] = swell::Kind::Wall;
         CellList cells;
         swell::NeighbourList list;
-        std::array<bool, swell::kind_count> rows{};
-        rows.fill(true);
-        cells.build(store, domain, radius);
-        list.build(cells, store, rows);
+        list_all_rows(list, cells, store, domain, radius);
 
         std::size_t expected_pairs = 0, wall_wall_left_out = 0;
         for (const auto& [pair, offset] : brute_force(store, domain, radius)) {
