@@ -34,6 +34,13 @@ add_test(NAME tools.steady_wave_judges_made_up_runs
           ${CMAKE_CURRENT_BINARY_DIR}/tools/steady_wave)
 set_tests_properties(tools.steady_wave_judges_made_up_runs PROPERTIES
   PASS_REGULAR_EXPRESSION "steady_wave: ok")
+# Issue 19's side-by-side script, against stand-ins for DualSPHysics, GenCase
+# and swell whose numbers are known (no DualSPHysics build in CI).
+add_test(NAME tools.dualsphysics_side_by_side_reports_known_ratios
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/dualsphysics_side_by_side_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/dualsphysics_side_by_side)
+set_tests_properties(tools.dualsphysics_side_by_side_reports_known_ratios PROPERTIES
+  PASS_REGULAR_EXPRESSION "dualsphysics_side_by_side: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of
