@@ -233,7 +233,11 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     if (order.size() != n)
         throw std::invalid_argument("permute: order has the wrong length");
     auto apply = [&](auto& values) {
-        std::remove_reference_t<decltype(values)> reordered(n);
+        // Each thread keeps the buffer a column leaves behind for the next
+        // column it reorders: a sort makes no new columns (fresh pages, filled
+        // with zeros first) once every thread has one.
+        thread_local std::remove_reference_t<decltype(values)> reordered;
+        reordered.resize(n);
         for (std::size_t k = 0; k < n; ++k)
             reordered[k] = values[order[k]];
         values.swap(reordered);
