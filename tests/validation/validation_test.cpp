@@ -71,6 +71,7 @@ struct FrontComparison {
     double speed = 0;                 // dZ/dT of the run over T in [2.5, 3]
     double data_speed = 0;            // dZ/dT of the data over T in [2.5, 3]
     std::int64_t wall_crossings = 0;  // fluid points that crossed into the tank's walls
+    std::int64_t steps = 0;           // the run's time steps
 };
 
 // Relative errors of the run's front against the data over T in [0.5, 3],
@@ -129,6 +130,7 @@ FrontComparison compare_front(swell::LoadedScene scene, double a) {
     c.data_speed = (interpolate(data, 3.0) - interpolate(data, 2.5)) / 0.5;
     std::printf("  front speed over T in [2.5, 3]: swell %.3f, data %.3f\n", c.speed, c.data_speed);
     c.wall_crossings = simulation.wall_crossings().total_crossed();
+    c.steps = simulation.steps();
     return c;
 }
 
@@ -293,6 +295,23 @@ TEST(DamBreak, Front2dInSinglePrecisionFollowsMartinMoyceAsDoubleDoes) {
     // Runs are deterministic: the same front to the last bit would mean the
     // scene's /fluid/precision never reached the pair loops.
     EXPECT_NE(c.worst_error, d.worst_error);
+}
+
+// The same column with DualSPHysics's CFL step (/time/step_rule "cfl", CFL
+// 0.2) instead of the fixed tau: the front must meet the same bounds and stay
+// within 1% of the fixed step's errors (chart 1: 17.4% both), and the steps
+// must have been the rule's (here more of them: c0 = 20 m/s is under ten
+// times the front's speed).
+TEST(DamBreak, Front2dWithTheCflStepFollowsMartinMoyceAsTheFixedStepDoes) {
+    const FrontComparison d = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
+    const FrontComparison c = compare_front(
+        load("dam_break/dam_break_2d.json", {"/time/step_rule=cfl", "/time/step=0.001"}), 0.1);
+    EXPECT_LT(c.worst_shifted_error, 0.10);
+    EXPECT_LT(c.worst_error, 0.20);
+    EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
+    EXPECT_NEAR(c.worst_error, d.worst_error, 0.01);
+    EXPECT_NEAR(c.worst_shifted_error, d.worst_shifted_error, 0.01);
+    EXPECT_GT(c.steps, d.steps);
 }
 
 // The same column in 3D at coarse resolution (a / 10), to T = 3.
