@@ -67,7 +67,7 @@ TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
     std::ostringstream m;
     if (simulation.adaptive_steps()) {
         m << "time step by the CFL rule (/time/step_rule \"cfl\"), at most "
-          << simulation.time_step() << " s; the limits now: " << limits.text;
+          << simulation.scene_time_step() << " s; the limits now: " << limits.text;
         check.note = m.str();
     } else if (simulation.time_step() > limit) {
         m << "/time/step " << simulation.time_step() << " s exceeds the stability limit " << limit

@@ -91,6 +91,8 @@ class Simulation {
     // The last step taken, or the one being taken (step_rule "cfl" changes it).
     double time_step() const { return dt_; }
     bool adaptive_steps() const { return cfl_steps_; }
+    // /time/step: every step's length, or under step_rule "cfl" the longest allowed.
+    double scene_time_step() const { return fixed_dt_; }
     double end_time() const { return end_time_; }
     std::int64_t steps() const { return step_; }
     const ParticleStore& particles() const { return particles_; }

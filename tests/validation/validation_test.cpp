@@ -283,15 +283,23 @@ TEST(DamBreak, Front2dWithDensityDiffusionFollowsMartinMoyce) {
 
 // The 2D front with the pair sums in single precision: the same bounds, and
 // its largest error against the data within 1% (of Z) of the double run's.
-TEST(DamBreak, Front2dInSinglePrecisionFollowsMartinMoyceAsDoubleDoes) {
-    const FrontComparison d = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
-    const FrontComparison c =
-        compare_front(load("dam_break/dam_break_2d.json", {"/fluid/precision=single"}), 0.1);
+namespace {
+// A variant c of the 2D front meets the 2D front's bounds against the data
+// and stays within 1% of the default run d's errors.
+void expect_bounds_as_the_default_run(const FrontComparison& c, const FrontComparison& d) {
     EXPECT_LT(c.worst_shifted_error, 0.10);
     EXPECT_LT(c.worst_error, 0.20);
     EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
     EXPECT_NEAR(c.worst_error, d.worst_error, 0.01);
     EXPECT_NEAR(c.worst_shifted_error, d.worst_shifted_error, 0.01);
+}
+}  // namespace
+
+TEST(DamBreak, Front2dInSinglePrecisionFollowsMartinMoyceAsDoubleDoes) {
+    const FrontComparison d = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
+    const FrontComparison c =
+        compare_front(load("dam_break/dam_break_2d.json", {"/fluid/precision=single"}), 0.1);
+    expect_bounds_as_the_default_run(c, d);
     // Runs are deterministic: the same front to the last bit would mean the
     // scene's /fluid/precision never reached the pair loops.
     EXPECT_NE(c.worst_error, d.worst_error);
@@ -306,11 +314,7 @@ TEST(DamBreak, Front2dWithTheCflStepFollowsMartinMoyceAsTheFixedStepDoes) {
     const FrontComparison d = compare_front(load("dam_break/dam_break_2d.json"), 0.1);
     const FrontComparison c = compare_front(
         load("dam_break/dam_break_2d.json", {"/time/step_rule=cfl", "/time/step=0.001"}), 0.1);
-    EXPECT_LT(c.worst_shifted_error, 0.10);
-    EXPECT_LT(c.worst_error, 0.20);
-    EXPECT_NEAR(c.speed / c.data_speed, 1.0, 0.10);
-    EXPECT_NEAR(c.worst_error, d.worst_error, 0.01);
-    EXPECT_NEAR(c.worst_shifted_error, d.worst_shifted_error, 0.01);
+    expect_bounds_as_the_default_run(c, d);
     EXPECT_GT(c.steps, d.steps);
 }
 
