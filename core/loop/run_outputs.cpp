@@ -66,7 +66,8 @@ class SeriesCsv {
         // each wall those of the fluid points that crossed into it (a leak)
         // and that /fluid/no_penetration held back (walls/wall_crossings.hpp).
         : out_(file,
-               "time,step,fluid_points,wall_points,ghost_points,rigid_points,total_mass,kinetic_"
+               "time,step,time_step,fluid_points,wall_points,ghost_points,rigid_points,total_"
+               "mass,kinetic_"
                "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
                "points_out,ghosts_removed" +
                    crossing_columns(walls),
@@ -75,9 +76,10 @@ class SeriesCsv {
         const auto& p = s.particles();
         const PointLedger& l = s.point_ledger();
         std::ostringstream row;
-        row << s.time() << ',' << s.steps() << ',' << p.count(Kind::Fluid) << ','
-            << p.count(Kind::Wall) << ',' << p.count(Kind::Ghost) << ',' << p.count(Kind::Rigid)
-            << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
+        // time_step: the step that ended at this time (it changes under step_rule "cfl").
+        row << s.time() << ',' << s.steps() << ',' << s.time_step() << ',' << p.count(Kind::Fluid)
+            << ',' << p.count(Kind::Wall) << ',' << p.count(Kind::Ghost) << ','
+            << p.count(Kind::Rigid) << ',' << s.total_mass() << ',' << s.kinetic_energy() << ','
             << s.max_density_deviation() << ',' << s.mean_density_deviation() << ',' << l.spawned
             << ',' << l.to_fluid << ',' << l.to_ghost << ',' << l.removed;
         const WallCrossings& walls = s.wall_crossings();

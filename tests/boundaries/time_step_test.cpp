@@ -5,12 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
 #include "fluid/leapfrog.hpp"
+#include "loop/runner.hpp"
 #include "loop/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "support/scratch_folder.hpp"
 #include "swell/particle_store.hpp"
 
 namespace {
@@ -86,4 +91,41 @@ TEST(CflTimeStep, TheKickFollowsAParabolaWhateverTheSteps) {
     };
     EXPECT_LT(run(true), 1e-15);
     EXPECT_GT(run(false), 1e-6);
+}
+
+// A run's series.csv records each frame's step, so that a CFL run's steps can
+// be read from its folder: the column changes from frame to frame, stays
+// under the ceiling, and a fixed run's is its /time/step.
+TEST(CflTimeStep, TheRunsSeriesRecordsTheStep) {
+    auto steps_in = [](const std::string& name, std::vector<swell::SetOverride> overrides) {
+        overrides.push_back({"/time/end", 0.02});
+        overrides.push_back({"/output/every", 0.002});
+        auto scene = dam_break(overrides);
+        swell::RunOptions options;
+        options.out = swell_test::scratch_folder() / name;
+        options.quiet = true;
+        swell::run_scene(scene, options);
+        std::ifstream in(options.out / "series.csv");
+        std::string line;
+        std::getline(in, line);
+        EXPECT_EQ(line.rfind("time,step,time_step,", 0), 0u) << line;
+        std::vector<double> steps;
+        while (std::getline(in, line)) {
+            std::istringstream row(line);
+            std::string time, step, time_step;
+            std::getline(row, time, ',');
+            std::getline(row, step, ',');
+            std::getline(row, time_step, ',');
+            if (step != "0")
+                steps.push_back(std::stod(time_step));
+        }
+        return steps;
+    };
+    const std::vector<double> cfl =
+        steps_in("series_cfl", {{"/time/step_rule", "cfl"}, {"/time/step", 1e-4}});
+    ASSERT_GE(cfl.size(), 5u);
+    EXPECT_NE(*std::min_element(cfl.begin(), cfl.end()), *std::max_element(cfl.begin(), cfl.end()));
+    EXPECT_LT(*std::max_element(cfl.begin(), cfl.end()), 1e-4);
+    for (double s : steps_in("series_fixed", {}))
+        EXPECT_EQ(s, 4e-5);
 }
