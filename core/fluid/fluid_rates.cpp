@@ -1,6 +1,7 @@
 #include "fluid/fluid_rates.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -41,6 +42,10 @@ constexpr int lanes_of = vector_bytes / static_cast<int>(sizeof(Real));
 // compute_accelerations checks that the points fit.
 template <class Real>
 using GatherIndex = std::conditional_t<std::is_same_v<Real, float>, std::int32_t, std::uint32_t>;
+
+// A signed integer as wide as Real, for the bits of a non-negative Real.
+template <class Real>
+using RateBits = std::conditional_t<std::is_same_v<Real, float>, std::int32_t, std::int64_t>;
 
 // What the forces pass reads for every neighbour j, in the precision of its sums.
 template <class Real>
@@ -113,7 +118,12 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         const Real wi = with_velocities && Dimension == 3 ? u2[i] : Real(0);
         const Real pi_over_rho2 = p_over_rho2[i];
         const Real rho_i = with_viscosity ? rho[i] : Real(0);
-        Real ax = 0, ay = 0, az = 0, rate = 0;
+        Real ax = 0, ay = 0, az = 0;
+        // The largest separation rate as the bits of a non-negative float,
+        // whose order is the integer order: an integer max reduction, which
+        // both GCC and Clang vectorise (Clang does not vectorise a floating
+        // max without -ffinite-math-only).
+        RateBits<Real> rate = 0;
         const std::uint32_t* list = neighbours.begin(static_cast<std::size_t>(i));
         const std::ptrdiff_t count = neighbours.end(static_cast<std::size_t>(i)) - list;
         Real* factor = factor_out + neighbours.first_pair(static_cast<std::size_t>(i));
@@ -134,7 +144,9 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                                              : Real(0);
             if constexpr (measure_rate) {
                 const Real separating = dot / (r2 + eta2);
-                rate = separating > rate ? separating : rate;
+                const RateBits<Real> bits = std::bit_cast<RateBits<Real>>(
+                    separating > Real(0) ? separating : Real(0));  // NaN -> 0 too
+                rate = bits > rate ? bits : rate;
             }
             if constexpr (with_viscosity) {
                 // Pi_ij = -alpha c h mu_ij / rho_ij in one division; approaching pairs only.
@@ -150,7 +162,8 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         a.c[1][i] = static_cast<double>(ay) + gravity[1];
         if constexpr (Dimension == 3)
             a.c[2][i] = static_cast<double>(az) + gravity[2];
-        largest_rate = rate > largest_rate ? rate : largest_rate;
+        const Real row_rate = std::bit_cast<Real>(rate);
+        largest_rate = row_rate > largest_rate ? row_rate : largest_rate;
     }
     return static_cast<double>(largest_rate);
 }
