@@ -21,8 +21,8 @@ namespace {
 // (the store is sorted and points come and go), and how often it was rebuilt.
 class SkinWatch {
   public:
-    explicit SkinWatch(const Simulation& s) {
-        const double h = s.fluid() ? s.fluid()->h : 0.0;
+    explicit SkinWatch(const Simulation& s) : h_(s.fluid() ? s.fluid()->h : 0.0) {
+        const double h = h_;
         const double radius = s.fluid() ? s.fluid()->table.radius() : 0.0;
         for (double skin : {0.1, 0.2, 0.5}) {
             SkinReport r;
@@ -31,7 +31,6 @@ class SkinWatch {
                                  ? std::pow((radius + skin * h) / radius, s.particles().dimension())
                                  : 0.0;
             reports_.push_back(r);
-            half_skin_.push_back(0.5 * skin * h);
         }
         reference_.resize(reports_.size());
         for (std::size_t k = 0; k < reports_.size(); ++k)
@@ -40,7 +39,7 @@ class SkinWatch {
 
     void after_step(const Simulation& s) {
         for (std::size_t k = 0; k < reports_.size(); ++k)
-            if (largest_move(s, k) > half_skin_[k]) {
+            if (largest_move(s, k) > 0.5 * reports_[k].skin_over_h * h_) {
                 ++reports_[k].rebuilds;
                 rebuild(s, k);
             }
@@ -91,8 +90,8 @@ class SkinWatch {
         return std::sqrt(largest);
     }
 
+    double h_;
     std::vector<SkinReport> reports_;
-    std::vector<double> half_skin_;
     std::vector<Positions> reference_;
 };
 }  // namespace

@@ -419,16 +419,15 @@ StepContext Simulation::context() {
                        PointLedger{}};
 }
 
-Simulation::StepLimits Simulation::step_limits() const {
-    StepLimits limits;
-    if (!fluid_)
-        return limits;
+Simulation::SpeedAndAcceleration Simulation::largest_speed_and_acceleration() const {
     const int dim = particles_.dimension();
     const ConstVectorColumns u = particles_.vector(field::velocity);
     const ConstVectorColumns a = particles_.vector(field::acceleration);
-    double u_max = 0, a_max = 0;
     const Kind* kind = particles_.kind();
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
+    double u2_max = 0, a2_max = 0;
+#pragma omp parallel for schedule(static) reduction(max : u2_max, a2_max)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (kind[i] != Kind::Fluid && kind[i] != Kind::Wall)
             continue;
         double u2 = 0, a2 = 0;
@@ -436,10 +435,19 @@ Simulation::StepLimits Simulation::step_limits() const {
             u2 += u.c[d][i] * u.c[d][i];
             a2 += a.c[d][i] * a.c[d][i];
         }
-        u_max = std::max(u_max, std::sqrt(u2));
-        a_max = std::max(a_max, std::sqrt(a2));
+        u2_max = std::max(u2_max, u2);
+        a2_max = std::max(a2_max, a2);
     }
-    a_max = std::max(a_max, gravity_.norm());
+    return {std::sqrt(u2_max), std::sqrt(a2_max)};
+}
+
+Simulation::StepLimits Simulation::step_limits() const {
+    StepLimits limits;
+    if (!fluid_)
+        return limits;
+    const SpeedAndAcceleration largest = largest_speed_and_acceleration();
+    const double u_max = largest.speed;
+    const double a_max = std::max(largest.acceleration, gravity_.norm());
     const double c = fluid_->sound_speed;
     // The acoustic coefficient follows the stability map (docs/performance.md):
     // the dam break and the surfing scene ran stable up to c tau / h = 1.0

@@ -119,6 +119,13 @@ class Simulation {
         std::string text;  // how they were computed, for messages
     };
     StepLimits step_limits() const;
+    // |u|max and |a|max over the fluid and wall points (a wall's a is 0;
+    // its u, a prescribed velocity, counts): what both the limits above and
+    // the CFL step read.
+    struct SpeedAndAcceleration {
+        double speed = 0, acceleration = 0;
+    };
+    SpeedAndAcceleration largest_speed_and_acceleration() const;
 
     // Diagnostics over the fluid points.
     double kinetic_energy() const;

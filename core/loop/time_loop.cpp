@@ -163,7 +163,7 @@ void Simulation::compute_forces() {
 // DualSPHysics's variable step (JSphCpu::DtVariable), from the accelerations
 // at t and this step's pairs: the force limit sqrt(h/|a|max) and the acoustic
 // one h/(max(c0, 10|u|max) + h max_ij u_ij.r_ij/(r_ij^2 + eta^2)), times the
-// Courant number, over the fluid points. Taken after the forces and before
+// Courant number, over the fluid (and wall) points. Taken after the forces and before
 // anything that uses the step (controllers, bodies, kick, drift, the
 // boundaries after integration; those before the forces saw the last step).
 void Simulation::choose_time_step() {
@@ -172,26 +172,9 @@ void Simulation::choose_time_step() {
         return;
     }
     PhaseTimer timer(clock_, "time step");
-    const int dim = particles_.dimension();
-    const ConstVectorColumns u = std::as_const(particles_).vector(field::velocity);
-    const ConstVectorColumns a = std::as_const(particles_).vector(field::acceleration);
-    const Kind* kind = particles_.kind();
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles_.size());
-    double u2_max = 0, a2_max = 0;
-#pragma omp parallel for schedule(static) reduction(max : u2_max, a2_max)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (kind[i] != Kind::Fluid)
-            continue;
-        double u2 = 0, a2 = 0;
-        for (int d = 0; d < dim; ++d) {
-            u2 += u.c[d][i] * u.c[d][i];
-            a2 += a.c[d][i] * a.c[d][i];
-        }
-        u2_max = std::max(u2_max, u2);
-        a2_max = std::max(a2_max, a2);
-    }
+    const SpeedAndAcceleration largest = largest_speed_and_acceleration();
     const double h = fluid_->h, c0 = fluid_->sound_speed;
-    const double u_max = std::sqrt(u2_max), a_max = std::sqrt(a2_max);
+    const double u_max = largest.speed, a_max = largest.acceleration;
     const double rate = pair_terms_.separation_rate;
     const double by_force = a_max > 0 ? std::sqrt(h / a_max) : INFINITY;
     const double by_sound = h / (std::max(c0, 10 * u_max) + h * rate);

@@ -229,7 +229,8 @@ std::vector<ParameterSpec> make_scene_members() {
                     .describe("'fixed': every step is /time/step (the paper's tau); 'cfl': each "
                               "step from the state after its forces, DualSPHysics's rule tau = "
                               "cfl min(sqrt(h/|a|max), h/(max(c0, 10|u|max) + h max_ij(u_ij.r_ij/"
-                              "(r_ij^2 + 0.01 h^2)))) over the fluid points and their pairs, no "
+                              "(r_ij^2 + 0.01 h^2)))) over the fluid and wall points and the "
+                              "fluid's pairs, no "
                               "longer than /time/step and cut to end at /time/end; the run stops "
                               "if it falls below a thousandth of its first step"),
                 number("cfl").default_value(0.2).greater_than(0).at_most(1).describe(
