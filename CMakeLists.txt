@@ -45,6 +45,13 @@ if(SWELL_SANITIZE)
   # -O1 keeps the instrumented build quick to compile and fast enough to run.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
+  # A store column is a std::vector that may hold more than it uses (a sort
+  # swaps in a reused buffer): without libstdc++'s container annotations a
+  # write past size() but within capacity lands in the vector's own memory
+  # and AddressSanitizer cannot see it. With them it reports a
+  # container-overflow. Every one of our translation units is built with the
+  # same definition, so no vector is grown by code that does not annotate it.
+  add_compile_definitions(_GLIBCXX_SANITIZE_VECTOR)
 endif()
 if(SWELL_TSAN)
   if(SWELL_SANITIZE OR SWELL_FUZZ)

@@ -128,7 +128,7 @@ if(SWELL_SANITIZE)
     WORKING_DIRECTORY "${scenes}")
   set_tests_properties(cli.plugin.out_of_bounds_write_is_reported PROPERTIES
     ENVIRONMENT "SWELL_PLUGIN_PATH=${broken}/out_of_bounds;ASAN_OPTIONS=symbolize=0"
-    PASS_REGULAR_EXPRESSION "ERROR: AddressSanitizer: heap-buffer-overflow on address [^\n]*\nWRITE of size 8 [^\n]*\n *#0 0x[0-9a-f]+ +\\([^)]*/broken_out_of_bounds\\.so\\+0x[0-9a-f]+\\)")
+    PASS_REGULAR_EXPRESSION "ERROR: AddressSanitizer: (heap-buffer|container)-overflow on address [^\n]*\nWRITE of size 8 [^\n]*\n *#0 0x[0-9a-f]+ +\\([^)]*/broken_out_of_bounds\\.so\\+0x[0-9a-f]+\\)")
 endif()
 
 # What works: the listing names every shipped type with its parameters.

@@ -1,8 +1,10 @@
 // A boundary condition with an off-by-one loop: it writes one double past the
-// end of the density column after the first step's integration (the store
-// has just been sorted into fresh arrays of exactly its size, so the write
-// lands past the allocation). No check of the core can see this; the
-// sanitizer build must, and its report must point into this library.
+// end of the density column after the first step's integration. The column
+// may hold more than it uses (a sort swaps in a reused buffer), so the write
+// can land inside the vector's memory: the sanitizer build annotates vectors
+// (_GLIBCXX_SANITIZE_VECTOR) and reports that as a container-overflow, or as
+// a heap-buffer-overflow past the allocation. No check of the core can see
+// this; the sanitizer build must, and its report must point into this library.
 #include <swell/swell.hpp>
 
 struct WritesPastTheEnd : swell::BoundaryCondition {
