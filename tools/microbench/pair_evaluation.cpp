@@ -92,15 +92,20 @@ std::unique_ptr<Case> make_case(int side, double h_over_spacing) {
     return c;
 }
 
-swell::ArtificialViscosity viscosity_of(const Case& c) { return {alpha, c0, c.h}; }
+swell::ArtificialViscosity viscosity_of(const Case& c) {
+    return {alpha, c0, c.h};
+}
 
 // Half rows in one array, and the chunks' ranges of points.
 template <class Real>
 struct HalfList {
     std::vector<std::uint32_t> j;
     std::vector<std::size_t> first;  // per point and one past the last
-    static constexpr std::size_t chunk = 256;
-    std::vector<std::size_t> reach;  // per chunk, one past the largest point it writes
+    // A chunk's buffer spans the points its rows reach ahead of it (a slab of
+    // the lattice): with 256 rows zeroing and summing the buffers took 23% of
+    // the pass; 1,024 makes that a third (docs/performance.md).
+    static constexpr std::size_t chunk = 1024;
+    std::vector<std::size_t> reach;          // per chunk, one past the largest point it writes
     std::vector<std::vector<Real>> buffers;  // per chunk, 3 x (reach - chunk start)
     std::vector<Real> factor;
 };
@@ -144,11 +149,17 @@ void prepare(const Case& c, const std::vector<double>& q, Inputs<Real>& in) {
     const swell::ParticleStore& s = c.store;
     const swell::ConstVectorColumns x = s.vector(swell::field::position);
     const swell::ConstVectorColumns u = s.vector(swell::field::velocity);
-    const double* from[9] = {x.c[0], x.c[1], x.c[2], u.c[0], u.c[1], u.c[2],
-                             s.scalar(swell::field::density), s.scalar(swell::field::mass),
+    const double* from[9] = {x.c[0],
+                             x.c[1],
+                             x.c[2],
+                             u.c[0],
+                             u.c[1],
+                             u.c[2],
+                             s.scalar(swell::field::density),
+                             s.scalar(swell::field::mass),
                              q.data()};
     const Real** to[9] = {&in.x[0], &in.x[1], &in.x[2], &in.u[0], &in.u[1],
-                          &in.u[2], &in.rho,   &in.m,    &in.q};
+                          &in.u[2], &in.rho,  &in.m,    &in.q};
     const std::size_t n = s.size();
     for (int k = 0; k < 9; ++k) {
         if constexpr (std::is_same_v<Real, double>) {
@@ -202,9 +213,9 @@ void symmetric_accelerations(const Case& c, HalfList<Real>& h, const Inputs<Real
                 factor[k] = f;
                 const Real dot = (ui - u0[j]) * dx + (vi - u1[j]) * dy + (wi - u2[j]) * dz;
                 const Real approaching = dot < 0 ? dot : Real(0);
-                const Real s = (qi + pq[j] - two_alpha_c_h * approaching /
-                                                 ((r2 + eta2) * (rho_i + rho[j]))) *
-                               f;
+                const Real s =
+                    (qi + pq[j] - two_alpha_c_h * approaching / ((r2 + eta2) * (rho_i + rho[j]))) *
+                    f;
                 ax -= m[j] * s * dx;
                 ay -= m[j] * s * dy;
                 az -= m[j] * s * dz;
@@ -260,8 +271,8 @@ swell::Precision precision_of(std::int64_t single) {
 
 // range(2): 1 for single precision sums.
 void FullRows(benchmark::State& state) {
-    const auto c = make_case(static_cast<int>(state.range(0)),
-                             static_cast<double>(state.range(1)) / 100.0);
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
     swell::PairTerms terms;
     const swell::Precision precision = precision_of(state.range(2));
     // Once before the timings: the per-pair buffer is then allocated and touched.
@@ -279,8 +290,8 @@ void FullRows(benchmark::State& state) {
 
 template <class Real>
 void half_rows(benchmark::State& state) {
-    const auto c = make_case(static_cast<int>(state.range(0)),
-                             static_cast<double>(state.range(1)) / 100.0);
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
     const std::size_t n = c->store.size();
     HalfList<Real> h = half_of<Real>(c->list, n);
     std::vector<double> q(n);
@@ -317,8 +328,8 @@ template <class Real>
 double largest_difference(Case& c) {
     const std::size_t n = c.store.size();
     swell::PairTerms terms;
-    swell::compute_accelerations(c.store, c.list, c.kernel,
-                                 Eigen::Vector3d(0, 0, -9.81), viscosity_of(c), terms);
+    swell::compute_accelerations(c.store, c.list, c.kernel, Eigen::Vector3d(0, 0, -9.81),
+                                 viscosity_of(c), terms);
     std::vector<double> full[3];
     const swell::ConstVectorColumns acc = c.store.vector(swell::field::acceleration);
     for (int d = 0; d < 3; ++d)
@@ -344,8 +355,8 @@ double largest_difference(Case& c) {
 }
 
 void Agreement(benchmark::State& state) {
-    const auto c = make_case(static_cast<int>(state.range(0)),
-                             static_cast<double>(state.range(1)) / 100.0);
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
     double d = 0;
     for (auto _ : state)
         d = state.range(2) ? largest_difference<float>(*c) : largest_difference<double>(*c);
