@@ -1,6 +1,6 @@
 # Google Benchmark micro-benchmarks of the pieces the pair loops are made of:
-# the kernel evaluated three ways, the neighbour search, and the forces pass
-# against a prototype that evaluates each pair once. Run
+# the kernel evaluated three ways, the neighbour search, and the forces and
+# continuity passes against a prototype that evaluates each pair once. Run
 #   build/bin/swell_microbench
 # (see docs/performance.md). Whole-scene speed is `swell bench`.
 add_executable(swell_microbench kernel_evaluation.cpp neighbour_search.cpp pair_evaluation.cpp)

@@ -1,4 +1,4 @@
-// The forces pass two ways, on a jittered 3D lattice of fluid points, to
+// The forces and continuity passes two ways, on a jittered 3D lattice of fluid points, to
 // measure what evaluating each pair once would pay (issue 19):
 //   FullRows  compute_accelerations, the core's pass: every fluid row lists
 //             all its neighbours, so each pair is evaluated from both ends;
@@ -7,7 +7,9 @@
 //             registers, j into the buffer of the fixed chunk of rows that
 //             found it), and the buffers are summed in chunk order, so the
 //             result does not depend on the number of threads.
-// The prototype is not the core's: it has no walls, no periodic image (its
+// FullContinuity and HalfContinuity do the same for the continuity pass (in
+// double; the half pass reads the forces prototype's F(r_ij), as the core's
+// reads the forces pass's). The prototype is not the core's: it has no walls, no periodic image (its
 // buffers would then reach across the store) and no separation rate; it is
 // the best case of the idea. Its half rows are taken from the full list
 // outside the timed loop, so the search's half is not in it (a half stencil
@@ -22,6 +24,7 @@
 #include <memory>
 #include <random>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "fluid/fluid_rates.hpp"
@@ -49,9 +52,11 @@ std::unique_ptr<Case> make_case(int side, double h_over_spacing) {
     c->h = h_over_spacing * spacing;
     swell::ParticleStore& s = c->store;
     s.add_points(static_cast<std::size_t>(side) * side * side, swell::Kind::Fluid);
-    for (const char* v : {swell::field::velocity, swell::field::acceleration})
+    for (const char* v :
+         {swell::field::velocity, swell::field::velocity_half, swell::field::acceleration})
         s.declare_vector(v);
-    for (const char* f : {swell::field::density, swell::field::pressure, swell::field::mass})
+    for (const char* f : {swell::field::density, swell::field::density_rate, swell::field::pressure,
+                          swell::field::mass})
         s.declare_scalar(f);
     std::mt19937_64 engine(11);
     std::uniform_real_distribution<double> jitter(-0.1 * spacing, 0.1 * spacing);
@@ -69,6 +74,8 @@ std::unique_ptr<Case> make_case(int side, double h_over_spacing) {
                     x.c[d][k] = (at[d] + 0.5) * spacing + jitter(engine);
                     u.c[d][k] = 0.5 * unit(engine);
                 }
+                for (int d = 0; d < 3; ++d)
+                    s.vector(swell::field::velocity_half).c[d][k] = u.c[d][k] + 0.01 * unit(engine);
                 rho[k] = rho0 * (1 + 0.01 * unit(engine));
                 p[k] = c0 * c0 * (rho[k] - rho0);
                 m[k] = rho0 * spacing * spacing * spacing;
@@ -363,6 +370,142 @@ void Agreement(benchmark::State& state) {
     state.counters["largest_difference_over_largest_acceleration"] = d;
 }
 
+// Continuity the same way, in double: drho_i = rho_i sum_j m_j/rho_j F_ij
+// (u_i - u_j).(x_i - x_j) over the half rows, the term's j side
+// (m_i/rho_i F_ij times the same dot product) into the chunk's buffer. F_ij is
+// the forces prototype's, as the core's continuity reads the forces pass's.
+void symmetric_density_rates(Case& c, HalfList<double>& h, std::vector<double>& m_over_rho) {
+    swell::ParticleStore& s = c.store;
+    const std::size_t n = s.size();
+    constexpr std::size_t chunk = HalfList<double>::chunk;
+    const swell::ConstVectorColumns x = std::as_const(s).vector(swell::field::position);
+    const swell::ConstVectorColumns u = std::as_const(s).vector(swell::field::velocity_half);
+    const double *rho = s.scalar(swell::field::density), *m = s.scalar(swell::field::mass);
+    double* drho = s.scalar(swell::field::density_rate);
+    m_over_rho.resize(n);
+    double* mor = m_over_rho.data();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+        mor[i] = m[i] / rho[i];
+    const double *x0 = x.c[0], *x1 = x.c[1], *x2 = x.c[2], *u0 = u.c[0], *u1 = u.c[1], *u2 = u.c[2];
+    const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(h.reach.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
+        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
+        const std::size_t b0 = std::min(n, a0 + chunk);
+        const std::size_t width = h.reach[cc] - a0;
+        double* b = h.buffers[cc].data();
+        std::fill(b, b + width, 0.0);
+        for (std::size_t i = a0; i < b0; ++i) {
+            const double xi = x0[i], yi = x1[i], zi = x2[i], ui = u0[i], vi = u1[i], wi = u2[i];
+            const double mor_i = mor[i];
+            double sum = 0;
+            const std::uint32_t* list = h.j.data() + h.first[i];
+            const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(h.first[i + 1] - h.first[i]);
+            const double* factor = h.factor.data() + h.first[i];
+#pragma omp simd simdlen(8) reduction(+ : sum)
+            for (std::ptrdiff_t k = 0; k < count; ++k) {
+                const std::int32_t j = static_cast<std::int32_t>(list[k]);
+                const double w =
+                    factor[k] * ((ui - u0[j]) * (xi - x0[j]) + (vi - u1[j]) * (yi - x1[j]) +
+                                 (wi - u2[j]) * (zi - x2[j]));
+                sum += mor[j] * w;
+                b[j - static_cast<std::int32_t>(a0)] += mor_i * w;
+            }
+            b[i - a0] += sum;
+        }
+    }
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
+        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
+        const std::size_t b0 = std::min(n, a0 + chunk);
+        for (std::size_t i = a0; i < b0; ++i)
+            drho[i] = 0;
+        for (std::ptrdiff_t from = 0; from <= cc; ++from) {
+            const std::size_t f0 = static_cast<std::size_t>(from) * chunk;
+            const std::size_t reach = h.reach[from];
+            if (reach <= a0)
+                continue;
+            const double* b = h.buffers[from].data();
+            for (std::size_t i = a0; i < std::min(b0, reach); ++i)
+                drho[i] += b[i - f0];
+        }
+        for (std::size_t i = a0; i < b0; ++i)
+            drho[i] *= rho[i];
+    }
+}
+
+void FullContinuity(benchmark::State& state) {
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
+    swell::PairTerms terms;
+    swell::compute_accelerations(c->store, c->list, c->kernel, Eigen::Vector3d(0, 0, -9.81),
+                                 viscosity_of(*c), terms);
+    swell::compute_density_rates(c->store, c->list, c->kernel, false, terms);
+    for (auto _ : state) {
+        swell::compute_density_rates(c->store, c->list, c->kernel, false, terms);
+        benchmark::DoNotOptimize(c->store.scalar(swell::field::density_rate));
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c->store.size()));
+}
+
+void HalfContinuity(benchmark::State& state) {
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
+    const std::size_t n = c->store.size();
+    HalfList<double> h = half_of<double>(c->list, n);
+    const std::vector<double> q = pressure_over_density2(*c);
+    Inputs<double> in;
+    prepare(*c, q, in);
+    std::vector<double> a[3];
+    double* to[3];
+    for (int d = 0; d < 3; ++d) {
+        a[d].resize(n);
+        to[d] = a[d].data();
+    }
+    symmetric_accelerations(*c, h, in, to);  // F_ij for the pairs
+    std::vector<double> m_over_rho;
+    symmetric_density_rates(*c, h, m_over_rho);
+    for (auto _ : state) {
+        symmetric_density_rates(*c, h, m_over_rho);
+        benchmark::DoNotOptimize(c->store.scalar(swell::field::density_rate));
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+}
+
+void ContinuityAgreement(benchmark::State& state) {
+    const auto c =
+        make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
+    const std::size_t n = c->store.size();
+    swell::PairTerms terms;
+    swell::compute_accelerations(c->store, c->list, c->kernel, Eigen::Vector3d(0, 0, -9.81),
+                                 viscosity_of(*c), terms);
+    swell::compute_density_rates(c->store, c->list, c->kernel, false, terms);
+    const double* drho = c->store.scalar(swell::field::density_rate);
+    const std::vector<double> full(drho, drho + n);
+    HalfList<double> h = half_of<double>(c->list, n);
+    const std::vector<double> q = pressure_over_density2(*c);
+    Inputs<double> in;
+    prepare(*c, q, in);
+    std::vector<double> a[3];
+    double* to[3];
+    for (int d = 0; d < 3; ++d) {
+        a[d].resize(n);
+        to[d] = a[d].data();
+    }
+    double worst = 0, scale = 0;
+    for (auto _ : state) {
+        symmetric_accelerations(*c, h, in, to);
+        std::vector<double> m_over_rho;
+        symmetric_density_rates(*c, h, m_over_rho);
+        for (std::size_t i = 0; i < n; ++i) {
+            worst = std::max(worst, std::abs(drho[i] - full[i]));
+            scale = std::max(scale, std::abs(full[i]));
+        }
+    }
+    state.counters["largest_difference_over_largest_rate"] = worst / scale;
+}
+
 }  // namespace
 
 BENCHMARK(Agreement)->ArgsProduct({{20}, {100, 173}, {0, 1}})->Iterations(1);
@@ -372,5 +515,14 @@ BENCHMARK(FullRows)
     ->UseRealTime();
 BENCHMARK(HalfRows)
     ->ArgsProduct({{40}, {100, 173}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(ContinuityAgreement)->ArgsProduct({{20}, {100, 173}})->Iterations(1);
+BENCHMARK(FullContinuity)
+    ->ArgsProduct({{40}, {100, 173}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(HalfContinuity)
+    ->ArgsProduct({{40}, {100, 173}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
