@@ -1,5 +1,5 @@
-// The forces and continuity passes two ways, on a jittered 3D lattice of fluid points, to
-// measure what evaluating each pair once would pay (issue 19):
+// The forces and continuity passes two ways, on a jittered 3D lattice of
+// fluid points, to measure what evaluating each pair once would pay (issue 19):
 //   FullRows  compute_accelerations, the core's pass: every fluid row lists
 //             all its neighbours, so each pair is evaluated from both ends;
 //   HalfRows  a prototype of the symmetric pass: row i lists only j > i, the
@@ -9,7 +9,8 @@
 //             result does not depend on the number of threads.
 // FullContinuity and HalfContinuity do the same for the continuity pass (in
 // double; the half pass reads the forces prototype's F(r_ij), as the core's
-// reads the forces pass's). The prototype is not the core's: it has no walls, no periodic image (its
+// reads the forces pass's).
+// The prototype is not the core's: it has no walls, no periodic image (its
 // buffers would then reach across the store) and no separation rate; it is
 // the best case of the idea. Its half rows are taken from the full list
 // outside the timed loop, so the search's half is not in it (a half stencil
