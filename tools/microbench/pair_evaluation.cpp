@@ -184,27 +184,70 @@ void prepare(const Case& c, const std::vector<double>& q, Inputs<Real>& in) {
     }
 }
 
+// Chunk cc's rows [begin, end) and its buffer's width (its reach past begin).
+struct ChunkRows {
+    std::size_t begin, end, width;
+};
+template <class Real>
+ChunkRows rows_of(const HalfList<Real>& h, std::size_t n, std::ptrdiff_t cc) {
+    const std::size_t begin = static_cast<std::size_t>(cc) * HalfList<Real>::chunk;
+    return {begin, std::min(n, begin + HalfList<Real>::chunk),
+            h.reach[static_cast<std::size_t>(cc)] - begin};
+}
+
+// body(rows, buffer) for every chunk, in parallel, its buffer's `components`
+// runs of its width zeroed first.
+template <class Real, class Body>
+void for_each_chunk(HalfList<Real>& h, std::size_t n, int components, Body body) {
+    const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(h.reach.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
+        const ChunkRows rows = rows_of(h, n, cc);
+        Real* buffer = h.buffers[static_cast<std::size_t>(cc)].data();
+        std::fill(buffer, buffer + components * rows.width, Real(0));
+        body(rows, buffer);
+    }
+}
+
+// out[d][i] += each chunk's buffer d at point i, over the chunks that reach
+// i, in chunk order (a chunk's buffer holds `components` runs of its width).
+template <class Real>
+void add_chunk_sums(const HalfList<Real>& h, std::size_t n, int components, double* const* out) {
+    constexpr std::size_t chunk = HalfList<Real>::chunk;
+    const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(h.reach.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
+        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
+        const std::size_t b0 = std::min(n, a0 + chunk);
+        for (std::ptrdiff_t from = 0; from <= cc; ++from) {
+            const std::size_t f0 = static_cast<std::size_t>(from) * chunk;
+            const std::size_t reach = h.reach[from];
+            if (reach <= a0)
+                continue;
+            const std::size_t width = reach - f0;
+            const Real* b = h.buffers[from].data();
+            const std::size_t end = std::min(b0, reach);
+            for (int d = 0; d < components; ++d)
+                for (std::size_t i = a0; i < end; ++i)
+                    out[d][i] += static_cast<double>(b[d * width + (i - f0)]);
+        }
+    }
+}
+
 template <class Real>
 void symmetric_accelerations(const Case& c, HalfList<Real>& h, const Inputs<Real>& in,
                              double* a[3]) {
     const std::size_t n = c.store.size();
-    constexpr std::size_t chunk = HalfList<Real>::chunk;
     constexpr int lanes = 64 / static_cast<int>(sizeof(Real));
     const Real two_alpha_c_h = static_cast<Real>(2 * alpha * c0 * c.h);
     const Real eta2 = static_cast<Real>(0.01 * c.h * c.h);
     const auto F = c.kernel.gradient_factor<Real>();
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2], *u0 = in.u[0], *u1 = in.u[1],
                *u2 = in.u[2], *pq = in.q, *rho = in.rho, *m = in.m;
-    const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(h.reach.size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
-        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
-        const std::size_t b0 = std::min(n, a0 + chunk);
-        const std::size_t width = h.reach[cc] - a0;
-        Real* bx = h.buffers[cc].data();
-        Real *by = bx + width, *bz = by + width;
-        std::fill(bx, bx + 3 * width, Real(0));
-        for (std::size_t i = a0; i < b0; ++i) {
+    for_each_chunk(h, n, 3, [&](const ChunkRows& rows, Real* bx) {
+        const std::size_t a0 = rows.begin;
+        Real *by = bx + rows.width, *bz = by + rows.width;
+        for (std::size_t i = a0; i < rows.end; ++i) {
             const Real xi = x0[i], yi = x1[i], zi = x2[i], ui = u0[i], vi = u1[i], wi = u2[i];
             const Real qi = pq[i], rho_i = rho[i], m_i = m[i];
             Real ax = 0, ay = 0, az = 0;
@@ -237,30 +280,14 @@ void symmetric_accelerations(const Case& c, HalfList<Real>& h, const Inputs<Real
             by[i - a0] += ay;
             bz[i - a0] += az;
         }
-    }
-    // Each point's sum over the chunks that reach it, in chunk order.
+    });
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
-        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
-        const std::size_t b0 = std::min(n, a0 + chunk);
-        for (std::size_t i = a0; i < b0; ++i) {
-            a[0][i] = 0;
-            a[1][i] = 0;
-            a[2][i] = -9.81;
-        }
-        for (std::ptrdiff_t from = 0; from <= cc; ++from) {
-            const std::size_t f0 = static_cast<std::size_t>(from) * chunk;
-            const std::size_t reach = h.reach[from];
-            if (reach <= a0)
-                continue;
-            const std::size_t width = reach - f0;
-            const Real* b = h.buffers[from].data();
-            const std::size_t end = std::min(b0, reach);
-            for (int d = 0; d < 3; ++d)
-                for (std::size_t i = a0; i < end; ++i)
-                    a[d][i] += static_cast<double>(b[d * width + (i - f0)]);
-        }
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+        a[0][i] = 0;
+        a[1][i] = 0;
+        a[2][i] = -9.81;
     }
+    add_chunk_sums(h, n, 3, a);
 }
 
 std::vector<double> pressure_over_density2(const Case& c) {
@@ -330,6 +357,20 @@ void HalfRows(benchmark::State& state) {
         half_rows<double>(state);
 }
 
+// The prototype's accelerations from the store's state, into `out`.
+template <class Real>
+void half_row_accelerations(const Case& c, HalfList<Real>& h, std::vector<double> (&out)[3]) {
+    const std::vector<double> q = pressure_over_density2(c);
+    Inputs<Real> in;
+    prepare(c, q, in);
+    double* a[3];
+    for (int d = 0; d < 3; ++d) {
+        out[d].resize(c.store.size());
+        a[d] = out[d].data();
+    }
+    symmetric_accelerations(c, h, in, a);
+}
+
 // The two passes agree: in double to rounding, in single to single's rounding
 // (run once, before the timings).
 template <class Real>
@@ -343,16 +384,9 @@ double largest_difference(Case& c) {
     for (int d = 0; d < 3; ++d)
         full[d].assign(acc.c[d], acc.c[d] + n);
     HalfList<Real> h = half_of<Real>(c.list, n);
-    const std::vector<double> q = pressure_over_density2(c);
-    Inputs<Real> in;
-    prepare(c, q, in);
     std::vector<double> half[3];
-    double* a[3];
-    for (int d = 0; d < 3; ++d) {
-        half[d].resize(n);
-        a[d] = half[d].data();
-    }
-    symmetric_accelerations(c, h, in, a);
+    half_row_accelerations(c, h, half);
+    const std::vector<double>* a = half;
     double worst = 0, scale = 0;
     for (int d = 0; d < 3; ++d)
         for (std::size_t i = 0; i < n; ++i) {
@@ -378,7 +412,6 @@ void Agreement(benchmark::State& state) {
 void symmetric_density_rates(Case& c, HalfList<double>& h, std::vector<double>& m_over_rho) {
     swell::ParticleStore& s = c.store;
     const std::size_t n = s.size();
-    constexpr std::size_t chunk = HalfList<double>::chunk;
     const swell::ConstVectorColumns x = std::as_const(s).vector(swell::field::position);
     const swell::ConstVectorColumns u = std::as_const(s).vector(swell::field::velocity_half);
     const double *rho = s.scalar(swell::field::density), *m = s.scalar(swell::field::mass);
@@ -389,15 +422,9 @@ void symmetric_density_rates(Case& c, HalfList<double>& h, std::vector<double>& 
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
         mor[i] = m[i] / rho[i];
     const double *x0 = x.c[0], *x1 = x.c[1], *x2 = x.c[2], *u0 = u.c[0], *u1 = u.c[1], *u2 = u.c[2];
-    const std::ptrdiff_t chunks = static_cast<std::ptrdiff_t>(h.reach.size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
-        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
-        const std::size_t b0 = std::min(n, a0 + chunk);
-        const std::size_t width = h.reach[cc] - a0;
-        double* b = h.buffers[cc].data();
-        std::fill(b, b + width, 0.0);
-        for (std::size_t i = a0; i < b0; ++i) {
+    for_each_chunk(h, n, 1, [&](const ChunkRows& rows, double* b) {
+        const std::size_t a0 = rows.begin;
+        for (std::size_t i = a0; i < rows.end; ++i) {
             const double xi = x0[i], yi = x1[i], zi = x2[i], ui = u0[i], vi = u1[i], wi = u2[i];
             const double mor_i = mor[i];
             double sum = 0;
@@ -415,25 +442,13 @@ void symmetric_density_rates(Case& c, HalfList<double>& h, std::vector<double>& 
             }
             b[i - a0] += sum;
         }
-    }
+    });
+    std::fill(drho, drho + n, 0.0);
+    double* out[1] = {drho};
+    add_chunk_sums(h, n, 1, out);
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t cc = 0; cc < chunks; ++cc) {
-        const std::size_t a0 = static_cast<std::size_t>(cc) * chunk;
-        const std::size_t b0 = std::min(n, a0 + chunk);
-        for (std::size_t i = a0; i < b0; ++i)
-            drho[i] = 0;
-        for (std::ptrdiff_t from = 0; from <= cc; ++from) {
-            const std::size_t f0 = static_cast<std::size_t>(from) * chunk;
-            const std::size_t reach = h.reach[from];
-            if (reach <= a0)
-                continue;
-            const double* b = h.buffers[from].data();
-            for (std::size_t i = a0; i < std::min(b0, reach); ++i)
-                drho[i] += b[i - f0];
-        }
-        for (std::size_t i = a0; i < b0; ++i)
-            drho[i] *= rho[i];
-    }
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+        drho[i] *= rho[i];
 }
 
 void FullContinuity(benchmark::State& state) {
@@ -450,28 +465,25 @@ void FullContinuity(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c->store.size()));
 }
 
+// The half rows, with the forces prototype's F(r_ij) for their pairs.
+HalfList<double> half_rows_with_factors(Case& c) {
+    HalfList<double> h = half_of<double>(c.list, c.store.size());
+    std::vector<double> a[3];
+    half_row_accelerations(c, h, a);
+    return h;
+}
+
 void HalfContinuity(benchmark::State& state) {
     const auto c =
         make_case(static_cast<int>(state.range(0)), static_cast<double>(state.range(1)) / 100.0);
-    const std::size_t n = c->store.size();
-    HalfList<double> h = half_of<double>(c->list, n);
-    const std::vector<double> q = pressure_over_density2(*c);
-    Inputs<double> in;
-    prepare(*c, q, in);
-    std::vector<double> a[3];
-    double* to[3];
-    for (int d = 0; d < 3; ++d) {
-        a[d].resize(n);
-        to[d] = a[d].data();
-    }
-    symmetric_accelerations(*c, h, in, to);  // F_ij for the pairs
+    HalfList<double> h = half_rows_with_factors(*c);
     std::vector<double> m_over_rho;
-    symmetric_density_rates(*c, h, m_over_rho);
+    symmetric_density_rates(*c, h, m_over_rho);  // buffers touched before the timings
     for (auto _ : state) {
         symmetric_density_rates(*c, h, m_over_rho);
         benchmark::DoNotOptimize(c->store.scalar(swell::field::density_rate));
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c->store.size()));
 }
 
 void ContinuityAgreement(benchmark::State& state) {
@@ -484,19 +496,9 @@ void ContinuityAgreement(benchmark::State& state) {
     swell::compute_density_rates(c->store, c->list, c->kernel, false, terms);
     const double* drho = c->store.scalar(swell::field::density_rate);
     const std::vector<double> full(drho, drho + n);
-    HalfList<double> h = half_of<double>(c->list, n);
-    const std::vector<double> q = pressure_over_density2(*c);
-    Inputs<double> in;
-    prepare(*c, q, in);
-    std::vector<double> a[3];
-    double* to[3];
-    for (int d = 0; d < 3; ++d) {
-        a[d].resize(n);
-        to[d] = a[d].data();
-    }
     double worst = 0, scale = 0;
     for (auto _ : state) {
-        symmetric_accelerations(*c, h, in, to);
+        HalfList<double> h = half_rows_with_factors(*c);
         std::vector<double> m_over_rho;
         symmetric_density_rates(*c, h, m_over_rho);
         for (std::size_t i = 0; i < n; ++i) {
