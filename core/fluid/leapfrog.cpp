@@ -11,17 +11,16 @@ void kick(ParticleStore& particles, double previous_dt, double dt, bool first_st
     const VectorColumns u_half = particles.vector(field::velocity_half);
     const VectorColumns a = particles.vector(field::acceleration);
     const Kind* kind = particles.kind();
-    // Eq. (11): u(-tau/2) = u(0) - a(0) tau/2, so the first kick is half a step from u(0).
-    const double fraction = first_step ? 0.5 : 1.0;
-    // (tau' + tau)/2 is tau itself for a fixed step, so the fixed step's results stay as they were.
-    const double kick_dt = first_step ? dt : 0.5 * (previous_dt + dt);
+    // Eq. (11): u(-tau/2) = u(0) - a(0) tau/2, so the first kick is half a step
+    // from u(0); later ones (tau' + tau)/2, which is tau itself for a fixed step.
+    // (Halving is exact, so a fixed step's results are as they were.)
+    const double kick_dt = first_step ? 0.5 * dt : 0.5 * (previous_dt + dt);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (kind[i] != Kind::Fluid)
             continue;
         for (int d = 0; d < dim; ++d)
-            u_half.c[d][i] =
-                (first_step ? u.c[d][i] : u_half.c[d][i]) + fraction * a.c[d][i] * kick_dt;
+            u_half.c[d][i] = (first_step ? u.c[d][i] : u_half.c[d][i]) + a.c[d][i] * kick_dt;
     }
 }
 

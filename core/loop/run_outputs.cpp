@@ -66,10 +66,9 @@ class SeriesCsv {
         // each wall those of the fluid points that crossed into it (a leak)
         // and that /fluid/no_penetration held back (walls/wall_crossings.hpp).
         : out_(file,
-               "time,step,time_step,fluid_points,wall_points,ghost_points,rigid_points,total_"
-               "mass,kinetic_"
-               "energy,max_density_deviation,mean_density_deviation,ghosts_spawned,points_in,"
-               "points_out,ghosts_removed" +
+               "time,step,time_step,fluid_points,wall_points,ghost_points,rigid_points,"
+               "total_mass,kinetic_energy,max_density_deviation,mean_density_deviation,"
+               "ghosts_spawned,points_in,points_out,ghosts_removed" +
                    crossing_columns(walls),
                resume) {}
     void write(const Simulation& s) {

@@ -230,12 +230,11 @@ std::vector<ParameterSpec> make_scene_members() {
                               "step from the state after its forces, DualSPHysics's rule tau = "
                               "cfl min(sqrt(h/|a|max), h/(max(c0, 10|u|max) + h max_ij(u_ij.r_ij/"
                               "(r_ij^2 + 0.01 h^2)))) over the fluid and wall points and the "
-                              "fluid's pairs, no "
-                              "longer than /time/step and cut to end at /time/end; the run stops "
-                              "if it falls below a thousandth of its first step"),
+                              "fluid's pairs, no longer than /time/step and cut to end at "
+                              "/time/end; the run stops if it falls below a thousandth of its "
+                              "first step"),
                 number("cfl").default_value(0.2).greater_than(0).at_most(1).describe(
-                    "the Courant number of step_rule 'cfl' (DualSPHysics's default "
-                    "0.2)"),
+                    "the Courant number of step_rule 'cfl' (DualSPHysics's default 0.2)"),
             })
             .describe("time stepping"),
         object("output",
