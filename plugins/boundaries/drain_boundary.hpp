@@ -1,8 +1,8 @@
 // A drain (plugin type "drain"): the fluid that enters a box leaves the
 // scene, as at a flume's tailgate or a pump's intake. In the surfing
 // channel a box over the water behind the jump holds the level there, and a
-// jump on an adverse slope stands where its conjugate depth meets that level
-// (method.md section 6): the steady wave the paper's set-up lacks.
+// jump on an adverse slope stands where its conjugate depth meets that level:
+// the steady wave the paper's set-up lacks (docs/method.md, section 8.5).
 #pragma once
 
 #include "domain_face.hpp"

@@ -1,4 +1,4 @@
-// The free boundary (plugin type "free"; method.md section 4): wherever nothing
+// The free boundary (plugin type "free"; docs/method.md, section 6.2): wherever nothing
 // else holds the fluid in, it may leave. A fluid point outside the domain
 // becomes a ghost with its velocity frozen and the rest density (so it still
 // lends its neighbours support, at zero pressure); a ghost that comes back

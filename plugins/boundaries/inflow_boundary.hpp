@@ -1,4 +1,4 @@
-// Inflow through part of a face (plugin type "inflow"; method.md section 4):
+// Inflow through part of a face (plugin type "inflow"; docs/method.md, section 6.1):
 // a layer of ghost points behind the face moves into the domain at the inflow
 // velocity with the inflow density. A ghost that crosses the face becomes a
 // fluid point; a new row of ghosts is added at the back whenever the layer has

@@ -1,9 +1,9 @@
 // Fixed boundary points on part of a face (plugin type "wall_patch"): rows of
 // wall points outside a rectangle on the face, deep enough to cover the
 // kernel's support, carrying a prescribed velocity in the SPH sums while they
-// stay in place (method.md section 4: the bottom for z < 0.56 only, moving at
-// the wave's speed). The rectangle may reach past the domain along the face,
-// e.g. under an inflow layer.
+// stay in place (docs/method.md, sections 6.5 and 8.1: the surfing channel's
+// bottom for z < 0.56 only, moving at the wave's speed). The rectangle may
+// reach past the domain along the face, e.g. under an inflow layer.
 #pragma once
 
 #include <optional>

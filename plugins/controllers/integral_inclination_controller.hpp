@@ -5,9 +5,10 @@
 // starting `integral_after` seconds after release (once the fast loop has
 // settled: the paper's "pre-stable condition"). A fixed theta~ holds the
 // board where the flow's equilibrium inclination theta_eq(Z) equals the
-// controller's, an offset of (c/a) (theta_eq - theta~) from Z~; integral
-// action moves theta~ to theta_eq(Z~) and the offset to zero. With k_i = 0
-// and no `gains` it is ode_inclination exactly.
+// controller's, an offset Z - Z~ = -(c/a) (theta_eq - theta~); integral
+// action moves theta~ to theta_eq(Z~) and the offset to zero (docs/method.md,
+// sections 7.2 and 7.3). With k_i = 0 and no `gains` it is ode_inclination
+// exactly.
 //
 // `gains` ([a, b, c]) replaces the gains from mu and the poles, for gains
 // designed on an identified plant with mu_v and mu_z (tools/identify_surfer.py).

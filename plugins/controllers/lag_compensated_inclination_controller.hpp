@@ -5,8 +5,9 @@
 // water holds), identified as a first-order lag
 //   d theta^/dt = (theta - theta^) / tau
 // (tools/identify_surfer.py; docs/results/controllers.md). With tau = 0.16 s
-// the paper's gains (mu = 5) on a plant with mu = 7.2 leave a lightly damped
-// pair, -1.3 +- 4.9i.
+// the paper's gains (mu = 5) on the plant identified from the Table 1 runs
+// (mu = 7.2, mu_v = 0.7, mu_z = -0.2) leave a lightly damped pair,
+// -1.3 +- 4.9i (docs/method.md, section 7.4).
 // This controller places all five poles of the loop with the lag and with
 // integral action on theta~, using a fourth gain on the observed inclination:
 //   theta'  = a (Z - Z~) + b (V - V~) + c (theta - theta~) + d (theta^ - theta~),

@@ -10,8 +10,8 @@ std::vector<ParameterSpec> OdeInclinationController::parameters() {
     std::vector<ParameterSpec> p = {
         number("mu").default_value(5.0).unit_of("m/s^2").describe(
             "the assumed mu of the linearised model dV/dt = -mu theta - mu0; its sign is the "
-            "sign of the flow's response to a tilt (method.md: verify it in an open-loop run), "
-            "zero is refused"),
+            "sign of the flow's response to a tilt (docs/method.md, section 10: verify it in an "
+            "open-loop run), zero is refused"),
         number_list("poles").optional().describe(
             "three real closed-loop poles [1/s] to place; default -3, -4, -5 (a = 60/mu, b = "
             "47/mu, c = -12)"),

@@ -86,8 +86,9 @@ RigidStepReport OmelyanLeapfrogIntegrator::step(RigidBodyState& state, const Rig
     state.angular_velocity_body_half = w;  // w^(t + tau/2)
 
     // Orientation: R(t + tau) = R(t) Cay(tau skew(w^(t + tau/2))). This is the
-    // paper's Theta with "+ tau W" (method.md: the printed "- tau W" turns a body
-    // the wrong way), written in the body frame so that it needs no R(t + tau/2).
+    // paper's Theta with "+ tau W" (docs/method.md, section 5.5: the printed
+    // "- tau W" turns a body the wrong way), written in the body frame so that it
+    // needs no R(t + tau/2).
     // Cay(.) leaves w^ unchanged, so R(t) w^(t + tau/2) = R(t + tau) w^(t + tau/2):
     // the space-frame half-step angular velocity is the same with either.
     // R + R D with D = Cay - I keeps R orthogonal to rounding over millions of

@@ -5,7 +5,7 @@
 
 namespace swell::plugins {
 
-// The paper's rigid-body scheme (method.md section 2): leapfrog for the centre
+// The paper's rigid-body scheme (docs/method.md, sections 5.3-5.5): leapfrog for the centre
 // of mass; for the rotation, the body-frame angular velocity at half steps
 // from Omelyan's implicit midpoint form of Euler's equations, solved by fixed
 // point iteration, and the orientation advanced by the Cayley map, which keeps
