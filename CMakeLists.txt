@@ -61,7 +61,7 @@ if(SWELL_TSAN)
   # GCC's libgomp is not instrumented, and TSan then reports races on the
   # runtime's own barriers and reductions that are not there. LLVM's libomp
   # is not instrumented either, but its Archer tool tells TSan about every
-  # OpenMP synchronisation (docs/decisions.md, issue 7); tests/CMakeLists.txt
+  # OpenMP synchronisation (docs/decisions.md, "ThreadSanitizer over the threaded tests"); tests/CMakeLists.txt
   # links it into the test executables.
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SWELL_TSAN needs clang and its OpenMP runtime (libomp-dev): "
@@ -88,9 +88,26 @@ add_subdirectory(core)
 include(cmake/SwellPlugin.cmake)
 add_subdirectory(plugins)
 
+# What a first run needs, and nothing else: the program and the shipped
+# plugins (the README's first command builds this target; `cmake --build
+# build` builds everything, the tests and micro-benchmarks too).
+add_custom_target(swell_and_plugins DEPENDS swell kernels eos boundaries rigid controllers)
+
 if(SWELL_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  # GoogleTest comes with `tools/bootstrap.sh --tests`; a machine set up for
+  # running scenes only (`tools/bootstrap.sh`) has none. The program and the
+  # plugins build either way; without it, ctest runs one test that fails and
+  # says why, rather than pass on no tests at all.
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    add_subdirectory(tests)
+  else()
+    message(STATUS "GoogleTest not found: the tests are not built (tools/bootstrap.sh --tests installs it)")
+    add_test(NAME tests.need_googletest
+      COMMAND ${CMAKE_COMMAND} -E echo "GoogleTest not found when build/ was configured: run tools/bootstrap.sh --tests, then cmake -S . -B build again")
+    set_tests_properties(tests.need_googletest PROPERTIES WILL_FAIL TRUE)
+  endif()
 endif()
 
 # Micro-benchmarks (Google Benchmark), when the library is there.

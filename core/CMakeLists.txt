@@ -1,24 +1,21 @@
-# libswell-core: the particle store, plugin registry, scene language and time
-# loop; the swell executable is a thin command line over it.
+# libswell-core: the particle store, plugin registry, scene language, the
+# simulation and what runs it; the swell executable is a thin command line over
+# it. docs/architecture.md walks through the rooms.
 add_library(swell_core SHARED
+  # The rooms from the bottom up: a room includes only rooms above it in this
+  # list (tests/layering_check.py keeps it so).
+  machine/memory_budget.cpp
+  json/json_locator.cpp
+  json/input_json.cpp
+  json/scene_source.cpp
   sdk/interfaces.cpp
   sdk/parameters.cpp
   sdk/particle_store.cpp
-  plugin/closest_match.cpp
-  plugin/plugin_registry.cpp
-  plugin/plugin_fault.cpp
-  plugin/finite_outputs.cpp
-  scene/json_locator.cpp
-  scene/input_json.cpp
-  scene/plain_name.cpp
-  scene/memory_budget.cpp
-  scene/point_estimate.cpp
-  scene/placement_check.cpp
-  scene/scene_source.cpp
-  scene/scene_spec.cpp
-  scene/scene_validator.cpp
-  scene/scene_loader.cpp
-  scene/scene_reference.cpp
+  output/atomic_file.cpp
+  output/series_file.cpp
+  output/progress.cpp
+  output/run_log.cpp
+  output/vtk_writer.cpp
   geometry/lattice.cpp
   geometry/lattice_range.cpp
   geometry/tank.cpp
@@ -28,35 +25,41 @@ add_library(swell_core SHARED
   fluid/fluid_rates.cpp
   fluid/leapfrog.cpp
   fluid/equation_of_state_table.cpp
-  walls/wall_crossings.cpp
-  walls/extrapolated_wall_pressure.cpp
-  walls/wall_contact.cpp
-  loop/scene_settings.cpp
-  loop/simulation.cpp
+  plugin/closest_match.cpp
+  plugin/plugin_registry.cpp
+  plugin/plugin_fault.cpp
+  plugin/finite_outputs.cpp
   rigid/body_geometry.cpp
   rigid/rigid_coupling.cpp
   rigid/step_change.cpp
-  loop/time_loop.cpp
-  loop/interruption.cpp
-  loop/run_folder.cpp
-  loop/runner.cpp
-  loop/run_outputs.cpp
-  loop/run_summary.cpp
-  loop/simulation_checkpoint.cpp
-  loop/bench.cpp
-  checkpoint/checkpoint_file.cpp
-  output/atomic_file.cpp
-  output/body_series.cpp
-  output/probes.cpp
-  output/series_file.cpp
-  output/progress.cpp
-  output/run_log.cpp
-  output/vtk_writer.cpp
+  walls/wall_crossings.cpp
+  walls/extrapolated_wall_pressure.cpp
+  walls/wall_contact.cpp
+  scene/plain_name.cpp
+  scene/point_estimate.cpp
+  scene/placement_check.cpp
+  scene/scene_spec.cpp
+  scene/scene_validator.cpp
+  scene/scene_loader.cpp
+  scene/scene_reference.cpp
+  simulation/scene_settings.cpp
+  simulation/checkpoint_file.cpp
+  simulation/simulation.cpp
+  simulation/time_loop.cpp
+  simulation/simulation_checkpoint.cpp
+  run/threads.cpp
+  run/interruption.cpp
+  run/run_folder.cpp
+  run/probes.cpp
+  run/body_series.cpp
+  run/run_outputs.cpp
+  run/run_summary.cpp
+  run/runner.cpp
+  run/bench.cpp
   sweep/sweep_spec.cpp
   sweep/sweep_runner.cpp
   sweep/member_processes.cpp
-  sweep/slurm_script.cpp
-  loop/threads.cpp)
+  sweep/slurm_script.cpp)
 add_library(swell::core ALIAS swell_core)
 set_target_properties(swell_core PROPERTIES
   OUTPUT_NAME swell-core
@@ -111,3 +114,9 @@ add_custom_target(scene_language_doc
   COMMAND ${CMAKE_COMMAND} -E env SWELL_PLUGIN_PATH= $<TARGET_FILE:swell> docs > ${PROJECT_SOURCE_DIR}/docs/scene-language.md
   DEPENDS swell kernels eos boundaries
   COMMENT "Writing docs/scene-language.md")
+
+# Regenerates docs/commands.md from the command line's table.
+add_custom_target(commands_doc
+  COMMAND $<TARGET_FILE:swell> docs commands > ${PROJECT_SOURCE_DIR}/docs/commands.md
+  DEPENDS swell
+  COMMENT "Writing docs/commands.md")

@@ -1,4 +1,4 @@
-find_package(GTest REQUIRED)
+find_package(GTest REQUIRED)  # found already by the top-level CMakeLists.txt
 include(GoogleTest)
 # The tests labelled `threaded` run the OpenMP loops on 2 threads; they are
 # what the ThreadSanitizer build (SWELL_TSAN) runs: ctest -L threaded.
@@ -17,30 +17,38 @@ add_subdirectory(walls)
 add_subdirectory(input)
 add_subdirectory(sweeps)
 
-# The linearised surfer model (issue 5's tool): mu = mu_actual must give the
-# poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.
+# The linearised surfer model (tools/linearised_surfer.py): mu = mu_actual must
+# give the poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.
 add_test(NAME tools.linearised_surfer_eigenvalues
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/linearised_surfer.py --check)
-# The plant identification of issue 17: known constants of eq. (2) come back
-# within 1% from noisy series made with them.
+# The plant identification (tools/identify_surfer.py): known constants of eq. (2)
+# come back within 1% from noisy series made with them.
 add_test(NAME tools.identify_surfer_recovers_known_plant
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/identify_surfer_test.py
           ${CMAKE_CURRENT_BINARY_DIR}/tools/identify_surfer)
 set_tests_properties(tools.identify_surfer_recovers_known_plant PROPERTIES
   PASS_REGULAR_EXPRESSION "identify_surfer: ok")
-# Issue 17's test of a steady wave: made-up run folders, steady and not.
+# The steady-wave test (tools/steady_wave.py): made-up run folders, steady and not.
 add_test(NAME tools.steady_wave_judges_made_up_runs
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/steady_wave_test.py
           ${CMAKE_CURRENT_BINARY_DIR}/tools/steady_wave)
 set_tests_properties(tools.steady_wave_judges_made_up_runs PROPERTIES
   PASS_REGULAR_EXPRESSION "steady_wave: ok")
-# Issue 19's side-by-side script, against stand-ins for DualSPHysics, GenCase
-# and swell whose numbers are known (no DualSPHysics build in CI).
+# The side-by-side script with DualSPHysics, against stand-ins for DualSPHysics,
+# GenCase and swell whose numbers are known (no DualSPHysics build in CI).
 add_test(NAME tools.dualsphysics_side_by_side_reports_known_ratios
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/dualsphysics_side_by_side_test.py
           ${CMAKE_CURRENT_BINARY_DIR}/tools/dualsphysics_side_by_side)
 set_tests_properties(tools.dualsphysics_side_by_side_reports_known_ratios PROPERTIES
   PASS_REGULAR_EXPRESSION "dualsphysics_side_by_side: ok")
+# docs/results/members.csv's builder (tools/results_members.py) against made-up
+# sweep folders with known figures; the pages tools/table1.py and
+# tools/controllers.py make from its CSV are those they make from the folders.
+add_test(NAME tools.results_members_builds_the_csv
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/results_members_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/results_members)
+set_tests_properties(tools.results_members_builds_the_csv PROPERTIES
+  PASS_REGULAR_EXPRESSION "results_members: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of
@@ -56,3 +64,7 @@ if(SWELL_TSAN)
     target_link_libraries(${target} PRIVATE swell_tsan_runtime ${SWELL_ARCHER_LIBRARY})
   endforeach()
 endif()
+
+# The core's rooms include only rooms below them (tests/layering_check.py).
+add_test(NAME design.includes_run_down_the_layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.py ${PROJECT_SOURCE_DIR})

@@ -1,13 +1,28 @@
 #!/usr/bin/env bash
-# Installs, from Debian's packages, whatever of swell's build and test
-# dependencies this machine lacks. Safe to run again: it does nothing when all
-# are present. Needs root (or sudo) only when something is missing.
+# Installs, from Debian's packages, whatever this machine lacks of what swell
+# needs. Safe to run again: it does nothing when all are present. Needs root
+# (or sudo) only when something is missing.
+#
+#   tools/bootstrap.sh            building swell and running scenes
+#   tools/bootstrap.sh --plots    and the plotting tools (matplotlib, numpy)
+#   tools/bootstrap.sh --tests    and the tests: GoogleTest, Google Benchmark,
+#                                 the plotting tools (the tools' tests use them),
+#                                 and clang with LLVM's OpenMP runtime for the
+#                                 ThreadSanitizer build of .ci/run
+#                                 (docs/decisions.md, "ThreadSanitizer over the
+#                                 threaded tests")
 set -euo pipefail
-# clang and libomp-dev (LLVM's OpenMP runtime and its Archer tool): the
-# ThreadSanitizer build of .ci/run (docs/decisions.md, issue 7).
-packages=(cmake ninja-build g++ make pkg-config libeigen3-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
-          googletest libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy
-          clang libomp-dev)
+run=(cmake ninja-build g++ make pkg-config libeigen3-dev nlohmann-json3-dev libspdlog-dev libfmt-dev python3)
+plots=(python3-matplotlib python3-numpy)
+tests=(googletest libgtest-dev libbenchmark-dev clang libomp-dev)
+packages=("${run[@]}")
+for option in "$@"; do
+  case $option in
+    --plots) packages+=("${plots[@]}") ;;
+    --tests) packages+=("${plots[@]}" "${tests[@]}") ;;
+    *) echo "tools/bootstrap.sh: unknown option '$option'; takes --plots or --tests" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -140,7 +140,7 @@ def plot(rows, out, threads):
         if r["label"] != REFERENCE:
             bx.loglog(r["wall_seconds"], 100 * r["difference_from_finest"], marker, **style)
     ax.axhline(10, color="k", lw=0.6, ls="--")
-    ax.text(ax.get_xlim()[0], 10.3, " issue 3's 10%", fontsize=7)
+    ax.text(ax.get_xlim()[0], 10.3, " 10% bound", fontsize=7)
     ax.set_xlabel(f"wall time [s], {threads} threads")
     ax.set_ylabel("largest front error, T in [0.5, 3] [%]")
     ax.set_title("against Martin & Moyce (1952)", fontsize=10)

@@ -39,7 +39,7 @@ CASES = {
                 ["extrapolated", "continuity", "rest"]),
 }
 # Each case's panels. The surfing scene's walls were the paper's rest-density
-# walls until issue 15; its first two panels keep those (session 6's runs).
+# walls until 2026-12-17; its first two panels keep those (runs of 2026-12-15).
 PANELS = {
     "dam_break": ["reference", "viscosity", "diffusion"],
     "surfing": ["reference_rest", "viscosity_rest", "diffusion"],

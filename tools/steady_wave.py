@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Does a run's wave stand still? Issue 17's test of the steady wave, from a
+"""Does a run's wave stand still? The test of the steady wave, from a
 run of scenes/surfing/steady_wave.json (or its quick variant):
 
     /usr/bin/python3 tools/steady_wave.py RUN [--from 2] [--to 10] [--out FIG.png] [--check] [--row]

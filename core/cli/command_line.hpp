@@ -1,7 +1,9 @@
 // The `swell` command line: what each command takes, parsed and described
-// from one table (command_line.cpp), so that `swell --help`, `swell COMMAND
-// --help` (or `swell help COMMAND`) and the parser cannot disagree, and an
-// option another command takes is refused by name instead of ignored.
+// from one table (command_line.cpp), where each option is declared once with
+// what it sets, so that `swell --help`, `swell COMMAND --help` (or `swell help
+// COMMAND`), the generated reference docs/commands.md and the parser cannot
+// disagree, and an option another command takes is refused by name instead of
+// ignored.
 #pragma once
 
 #include <string>
@@ -17,7 +19,7 @@ struct Arguments {
     bool help = false;
     bool version = false;
     std::string scene;  // the command's file: a scene, a sweep
-    std::string topic;  // plugins TYPE|CATEGORY
+    std::string topic;  // plugins TYPE|CATEGORY; docs scene-language|commands
     std::string out, from, resume;
     std::vector<SetOverride> overrides;
     bool strict = false, quiet = false, print = false, json = false;
@@ -38,5 +40,7 @@ std::string overview();
 // `swell COMMAND --help`: its synopsis, what it does and each option. Throws
 // InputError for a command that does not exist.
 std::string command_help(const std::string& command);
+// `swell docs commands`: every command and option in Markdown (docs/commands.md).
+std::string commands_reference_markdown();
 
 }  // namespace swell::cli

@@ -10,12 +10,12 @@
 
 #include "cli/command_line.hpp"
 #include "errors.hpp"
-#include "loop/bench.hpp"
-#include "loop/interruption.hpp"
-#include "loop/run_folder.hpp"
-#include "loop/runner.hpp"
-#include "loop/simulation.hpp"
-#include "loop/threads.hpp"
+#include "run/bench.hpp"
+#include "run/interruption.hpp"
+#include "run/run_folder.hpp"
+#include "run/runner.hpp"
+#include "simulation/simulation.hpp"
+#include "run/threads.hpp"
 #include "plugin/closest_match.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
@@ -170,6 +170,10 @@ int run(int argc, char** argv) {
     }
     if (a.command == "plugins")
         return list_plugins(a.topic);
+    if (a.command == "docs" && a.topic == "commands") {
+        std::cout << swell::cli::commands_reference_markdown();
+        return swell::exit_code::ok;
+    }
     if (a.command == "schema" || a.command == "docs") {
         swell::PluginRegistry registry(swell::PluginRegistry::default_search_path());
         registry.load_all();

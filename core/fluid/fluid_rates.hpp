@@ -1,5 +1,5 @@
 // The fluid's rates: the weakly compressible Euler equations in the paper's
-// anti-symmetrised form (method.md section 1), summed over neighbours of every
+// anti-symmetrised form (docs/method.md, section 1.3), summed over neighbours of every
 // kind. Two passes, because the time integrator (leapfrog.hpp) needs the
 // accelerations before it can give the continuity equation its velocities.
 // Both read the step's neighbour list (neighbors/neighbour_list.hpp).
@@ -44,11 +44,11 @@ struct ArtificialViscosity {
 // rho = rho0, to first order; in the hydrostatic tank (0.2 m of water, c^2
 // 3% larger at the floor with Tait's gamma = 7) that form put the pressure
 // slope 3.0% off, this one 2.5% (the reference scheme: 0.9%;
-// docs/decisions.md). Off in the paper's scenes (method.md section 1).
+// docs/decisions.md). Off in the paper's scenes (docs/method.md, section 4).
 struct DensityDiffusion {
     enum class Type { None, MolteniColagrossi, Fourtakas };
     Type type = Type::None;  // None: the continuity loop has no diffusion term at all
-    double delta = 0.1;
+    double delta = 0;  // the scene's /fluid/density_diffusion_delta
     double h = 0, sound_speed = 0;
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
     // Fourtakas: k = rho / c^2(rho) of every point (the caller's, per step).

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include "machine/memory_budget.hpp"
 #include "swell/domain.hpp"
 #include "swell/particle_store.hpp"
 
@@ -57,8 +58,8 @@ using MinimumImage = MinimumImageOf<double>;
 
 // Cells per support radius along x (a quarter radius each); one along y and z.
 inline constexpr int x_cells_per_radius = 4;
-// The most cells a build may make (their numbers and offsets are 32-bit).
-inline constexpr double max_cells = 2147483647.0;
+// The most cells a build may make is max_cells (machine/memory_budget.hpp):
+// their numbers and offsets are 32-bit.
 
 // Whether a periodic axis of length `period` holds 3 support radii: with
 // fewer, a neighbour would be found through two images. build() refuses such

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 
 namespace swell {
 

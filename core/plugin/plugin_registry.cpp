@@ -12,7 +12,7 @@
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
 #include "plugin/closest_match.hpp"
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 #include "swell/abi.hpp"
 
 namespace swell {

@@ -14,7 +14,7 @@
 
 namespace swell {
 
-// How the fluid's force on a rigid point is read from the paper (method.md 2).
+// How the fluid's force on a rigid point is read from the paper (docs/method.md, section 5.2).
 enum class ForceReading {
     Pressure,  // f_i = -m_i c_V sum_j m_j p_j/rho_j^2 grad W; the weight M g acts at the centre of
                // mass

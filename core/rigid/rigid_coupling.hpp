@@ -1,4 +1,4 @@
-// How rigid bodies and the fluid act on each other (method.md section 2).
+// How rigid bodies and the fluid act on each other (docs/method.md, section 5).
 //
 // Rigid points take part in the fluid's sums as points of density rho0 (so
 // p = 0) and mass rho0 h^n, moving with their body. The fluid pushes each

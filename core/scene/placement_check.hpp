@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 
 namespace swell {
 

@@ -8,7 +8,7 @@
 #include "geometry/lattice_range.hpp"
 #include "geometry/tank.hpp"
 #include "neighbors/cell_list.hpp"
-#include "scene/memory_budget.hpp"
+#include "machine/memory_budget.hpp"
 
 namespace swell {
 

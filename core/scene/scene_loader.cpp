@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "output/atomic_file.hpp"
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 #include "scene/placement_check.hpp"
 #include "scene/plain_name.hpp"
 #include "scene/point_estimate.hpp"

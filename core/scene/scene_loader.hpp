@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "plugin/plugin_registry.hpp"
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 
 namespace swell {
 

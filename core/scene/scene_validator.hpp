@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "plugin/plugin_registry.hpp"
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 #include "swell/parameters.hpp"
 
 namespace swell {

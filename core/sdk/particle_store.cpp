@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "scene/memory_budget.hpp"
+#include "machine/memory_budget.hpp"
 
 namespace swell {
 

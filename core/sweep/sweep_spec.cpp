@@ -5,7 +5,7 @@
 
 #include "output/atomic_file.hpp"
 #include "scene/plain_name.hpp"
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 
 namespace swell {
 

@@ -12,9 +12,9 @@
 //
 // Why: a wall at rest density has p = 0 and holds the fluid back only by the
 // fluid's own pressure, half the pressure gradient a fluid neighbour would
-// give: the surfing channel's floor let 3.6 points a step through (method.md
-// section 6). Dynamic walls (density by continuity) feel only compression
-// they took part in and drift under a sliding flow (issue 5). This is what
+// give: the surfing channel's floor let 2.7 points a step through
+// (docs/method.md, sections 3.2 and 10). Dynamic walls (density by continuity)
+// feel only compression they took part in and drift under a sliding flow. This is what
 // SPHinXsys and PySPH use for walls.
 //
 // The pressure is kept at or above zero: a wall under tension would pull the

@@ -1,6 +1,6 @@
 // Rigid bodies against walls. Rigid points feel only fluid points (the
 // paper's coupling), so without this a body that sinks or is driven down
-// passes through a wall unnoticed (issue 15: a board under a user's own
+// passes through a wall unnoticed (a board under a user's own
 // controller fell through the channel's floor). Each body touching a wall
 // region (swell/domain.hpp) gets a spring-damper normal force at its points
 // that reach it:

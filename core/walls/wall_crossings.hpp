@@ -1,8 +1,8 @@
 // Leaks: the fluid points that cross into a solid wall. A wall is made of
 // points, and SPH holds fluid back from them only by pressure, so a wall
-// leaks when the pressure it feels is too weak (method.md section 6: the
-// paper's rest-density walls let about 3.6 points a step through the surfing
-// channel's floor). Counting the crossings every step is what shows whether a
+// leaks when the pressure it feels is too weak (docs/method.md, section 3.3:
+// the paper's rest-density walls let about 2.7 points a step through the
+// surfing channel's floor). Counting the crossings every step is what shows whether a
 // wall model holds.
 #pragma once
 

@@ -5,7 +5,7 @@
 // s/2, so the rebuilds can be counted by hand. No point is added or removed.
 #include <gtest/gtest.h>
 
-#include "loop/bench.hpp"
+#include "run/bench.hpp"
 #include "scene/scene_loader.hpp"
 
 TEST(BenchSkins, CountsTheRebuildsOfAUniformStream) {

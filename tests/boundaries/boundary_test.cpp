@@ -9,7 +9,7 @@
 
 #include "errors.hpp"
 #include "fluid/fluid_fields.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_validator.hpp"

@@ -14,9 +14,9 @@
 #include <omp.h>
 #endif
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/scratch_folder.hpp"
 

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <thread>
 
-#include "loop/interruption.hpp"
-#include "loop/run_folder.hpp"
-#include "loop/runner.hpp"
+#include "run/interruption.hpp"
+#include "run/run_folder.hpp"
+#include "run/runner.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/scratch_folder.hpp"
 

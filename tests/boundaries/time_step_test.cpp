@@ -12,8 +12,8 @@
 
 #include "fluid/fluid_fields.hpp"
 #include "fluid/leapfrog.hpp"
-#include "loop/runner.hpp"
-#include "loop/simulation.hpp"
+#include "run/runner.hpp"
+#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/scratch_folder.hpp"
 #include "swell/particle_store.hpp"

@@ -78,7 +78,7 @@ swell_cli_test(plugin.manifest_mismatch 2 "does not match its manifest .*promise
 swell_cli_test(plugin.not_a_library 2 "cannot load plugin library .*not_a_library.so: .*"
                ENV "${broken}/not_a_library" -- validate ${valid} "--set=/fluid/eos={\"type\":\"text\"}")
 
-# Plugins that fail during a run (issue 7): each fault stops the run with the
+# Plugins that fail during a run: each fault stops the run with the
 # plugin's type, its place in the scene, its library and the phase, exit 1
 # (a fault found at set-up is bad input, exit 2); never a crash.
 set(channel "${scenes}/channel_body_2d.json")
@@ -144,6 +144,11 @@ set_tests_properties(cli.validate_valid_scene PROPERTIES ENVIRONMENT "SWELL_PLUG
 add_test(NAME docs.scene_language_is_current
   COMMAND bash -c "'$<TARGET_FILE:swell>' docs | diff -u '${PROJECT_SOURCE_DIR}/docs/scene-language.md' -")
 set_tests_properties(docs.scene_language_is_current PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH=")
+# docs/commands.md is generated from the command line's table; it must be what
+# `swell docs commands` prints now (regenerate: cmake --build build --target commands_doc).
+add_test(NAME docs.commands_reference_is_current
+  COMMAND bash -c "'$<TARGET_FILE:swell>' docs commands | diff -u '${PROJECT_SOURCE_DIR}/docs/commands.md' -")
+swell_cli_test(docs_unknown_topic 2 "'swell docs' prints 'scene-language' or 'commands', found 'comands'" -- docs comands)
 add_test(NAME cli.schema_is_json_schema COMMAND $<TARGET_FILE:swell> schema)
 set_tests_properties(cli.schema_is_json_schema PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH="
   PASS_REGULAR_EXPRESSION "\"\\$schema\": \"https://json-schema.org/draft/2020-12/schema\".*\"const\": \"tait\"")
@@ -169,7 +174,7 @@ swell_cli_test(from_missing_checkpoint 2 "checkpoint no_such.checkpoint: cannot 
 swell_cli_test(from_not_a_checkpoint 2 "checkpoint .*valid_small_2d.json: not a swell checkpoint"
                -- run ${valid} --from ${valid} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/from_scene)
 
-# Interruption and resume (issue 7): SIGTERM, then --resume, gives the files of
+# Interruption and resume: SIGTERM, then --resume, gives the files of
 # an uninterrupted run byte for byte; so does SIGKILL with the newest
 # checkpoint damaged; --resume refuses what it cannot continue.
 add_test(NAME cli.interrupt_and_resume
@@ -245,7 +250,7 @@ swell_sweep_test(duplicate_key "duplicate_key.json:3:57: /members/0/set/~1time~1
 swell_sweep_test(nested_too_deep "nested_too_deep.json:3:100: /members/0/set/~1description(/0)+/?\\.\\.\\.: expected objects and arrays nested at most 64 levels deep, found level 65 here$")
 swell_sweep_test(member_scene_too_large "member_scene_too_large.json:4:15: /members/1 \\(member 'huge'\\): --set /fluid/spacing: /fluid/spacing: expected a scene whose points fit in memory, found about 4.16e\\+12 points")
 
-# Per-command help (issue 18): every command's --help, and 'swell help COMMAND', print its usage and exit 0.
+# Per-command help: every command's --help, and 'swell help COMMAND', print its usage and exit 0.
 foreach(command run sweep bench validate plugins schema docs help)
   add_test(NAME cli.help.${command} COMMAND $<TARGET_FILE:swell> ${command} --help)
   set_tests_properties(cli.help.${command} PROPERTIES

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # interrupt_resume.sh SWELL SCENE WORK
-# The done-when test of issue 7: a run stopped by SIGTERM exits 3 with a
+# Interruption and resume, end to end: a run stopped by SIGTERM exits 3 with a
 # rolling checkpoint and summary "interrupted"; `swell run --resume` then
 # finishes it, and every output (series.csv, probes.csv, the body's CSV, the
 # .pvd, the frames, final.checkpoint) is byte-identical to an uninterrupted

@@ -1,4 +1,4 @@
-# Fuzz harnesses (issue 7). Two ways to build each:
+# Fuzz harnesses. Two ways to build each:
 #  - always: fuzz_replay_NAME, the harness with a plain main() that replays the
 #    corpus in corpus/NAME/ (ctest fuzz.replay_NAME), so that every input that
 #    ever crashed a harness stays a regression test, under ASan too;

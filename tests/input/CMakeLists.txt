@@ -1,4 +1,4 @@
-# Careless and hostile input (issue 18): JSON nested without bound, duplicate
+# Careless and hostile input: JSON nested without bound, duplicate
 # keys, scenes too large for memory, geometry outside the domain, names that
 # become paths. Each refused as bad input with its place, never a crash.
 add_executable(input_tests input_json_test.cpp point_estimate_test.cpp placement_check_test.cpp

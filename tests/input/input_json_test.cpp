@@ -5,10 +5,10 @@
 #include <cstring>
 #include <string>
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
-#include "scene/input_json.hpp"
-#include "scene/json_locator.hpp"
+#include "json/input_json.hpp"
+#include "json/json_locator.hpp"
 #include "scene/scene_loader.hpp"
 #include "sweep/sweep_spec.hpp"
 

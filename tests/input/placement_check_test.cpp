@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "errors.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/refusal.hpp"
 #include "support/scene_files.hpp"

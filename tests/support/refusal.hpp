@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "errors.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scene_files.hpp"
 
 namespace swell_test {

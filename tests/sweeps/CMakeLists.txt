@@ -1,4 +1,4 @@
-# A sweep run through a real Slurm scheduler (issue 16): `swell sweep --slurm`
+# A sweep run through a real Slurm scheduler: `swell sweep --slurm`
 # writes a job array, submit.sh submits it and the collect job on the one-node
 # cluster of tools/slurm_one_node.sh (started by the test when it is not
 # running), and every member must equal the plain `swell sweep`'s byte for

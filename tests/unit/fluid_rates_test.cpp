@@ -212,6 +212,7 @@ std::vector<double> diffusion_part(Block& block, swell::DensityDiffusion::Type t
                                       block.store.scalar(field::density_rate) + block.store.size());
     swell::DensityDiffusion d;
     d.type = type;
+    d.delta = 0.1;
     d.h = block.h;
     d.sound_speed = 20;
     d.gravity = gravity;

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/json_locator.hpp"
+#include "json/json_locator.hpp"
 
 using swell::JsonLocator;
 using swell::SourcePosition;

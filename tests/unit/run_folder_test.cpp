@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
-#include "loop/run_folder.hpp"
+#include "run/run_folder.hpp"
 #include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/scene_files.hpp"
 

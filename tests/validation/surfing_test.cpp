@@ -1,5 +1,5 @@
-// The surfing scene (issue 5) at the quick variant's resolution: the sign
-// convention of method.md section 3 in an open-loop run, and the point balance
+// The surfing scene at the quick variant's resolution: the sign convention
+// of docs/method.md, section 7.1, in an open-loop run, and the point balance
 // of the open boundaries over a whole run.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/scene_files.hpp"
 
@@ -43,7 +43,7 @@ double acceleration_after_release(double tilt, double window) {
 
 }  // namespace
 
-// method.md section 3 reads the sign of the linearised model dV/dt = -mu theta
+// docs/method.md (sections 7.1 and 10) reads the sign of the linearised model dV/dt = -mu theta
 // - mu0 as mu > 0 (the +z end up makes the flow push the board towards -z) and
 // asks for an open-loop check. In this SPH flow the check comes out the other
 // way: a board at rest in the 2.5 m/s stream, its upstream (-z) end dipped by
@@ -95,7 +95,7 @@ TEST(Surfing, QuickVariantRunsWithTheControllerAndThePointBalanceCloses) {
                 board.tracking_steps);
 }
 
-// The quick steady wave (issue 17) as the README's first command runs it:
+// The quick steady wave as the README's first command runs it:
 // the drain holds the level behind the face, so the fluid count stays
 // within 2% from 0.5 s after the release on, plus the one layer of points
 // the inflow admits at a time (0.6 x 0.18 / 0.03^2 = 120 points, 1.5% of

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
-#include "loop/simulation.hpp"
-#include "output/probes.hpp"
+#include "simulation/simulation.hpp"
+#include "run/probes.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace {
@@ -250,7 +250,7 @@ TEST(Conservation, MomentumInAPeriodicBox) {
 // the data's moved earlier by one delay. Moving the data's time origin by the
 // best-fitting delay (T 0.22 at a/25, 0.25 at a/50: 12-14 ms in the
 // experiment, about the time it takes to free the column) puts every point
-// within 4%. The tests hold the shifted front within the 10% (15% for
+// within 4%. The tests hold the shifted front within 10% (15% for
 // the coarse 3D scene), the delay in [0.1, 0.4] (a longer one would be a fit,
 // not a release), the unshifted front within 20%, and the late speed within
 // 10% (15% in 3D) of the measured speed (docs/decisions.md).

@@ -1,4 +1,4 @@
-// Walls that hold (issue 15): the leaks are counted, the extrapolated walls
+// Walls that hold: the leaks are counted, the extrapolated walls
 // have none where the paper's rest-density walls leak, bodies stop on walls
 // and stop the run when they leave the domain, and a body floats the same
 // wherever a periodic seam falls.
@@ -12,7 +12,7 @@
 #include "errors.hpp"
 #include "fluid/fluid_fields.hpp"
 #include "geometry/tank.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scene_files.hpp"
 #include "walls/extrapolated_wall_pressure.hpp"
 #include "walls/wall_crossings.hpp"

@@ -1,5 +1,5 @@
 // The forces and continuity passes two ways, on a jittered 3D lattice of
-// fluid points, to measure what evaluating each pair once would pay (issue 19):
+// fluid points, to measure what evaluating each pair once would pay:
 //   FullRows  compute_accelerations, the core's pass: every fluid row lists
 //             all its neighbours, so each pair is evaluated from both ends;
 //   HalfRows  a prototype of the symmetric pass: row i lists only j > i, the

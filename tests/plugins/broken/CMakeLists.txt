@@ -23,7 +23,7 @@ file(WRITE "${broken_root}/not_a_library/not_a_library.so" "this is text, not an
 file(WRITE "${broken_root}/not_a_library/not_a_library.swell-plugin"
   "{\"library\": \"not_a_library.so\", \"provides\": {\"eos\": [\"text\"]}}\n")
 
-# Plugins that fail at run time (issue 7): the core reports each fault with
+# Plugins that fail at run time: the core reports each fault with
 # the type, the library and the phase (tests/cli), and the sanitizer build
 # catches the one no check can see (the write past the end of a column).
 broken_plugin(throwing_controller "controller:throws_mid_run;controller:throws_on_save")

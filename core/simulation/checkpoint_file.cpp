@@ -1,10 +1,10 @@
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 
 #include <cstring>
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 
 namespace swell {
 

@@ -1,7 +1,7 @@
 // run_scene, in the order a run goes: refuse what cannot run before anything
 // is written, prepare the folder, say what will run, run the time loop with
 // its outputs, then write the summary.
-#include "loop/runner.hpp"
+#include "run/runner.hpp"
 
 #include <spdlog/sinks/sink.h>
 
@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "errors.hpp"
-#include "loop/interruption.hpp"
-#include "loop/run_folder.hpp"
-#include "loop/run_outputs.hpp"
-#include "loop/run_summary.hpp"
-#include "loop/simulation.hpp"
+#include "run/interruption.hpp"
+#include "run/run_folder.hpp"
+#include "run/run_outputs.hpp"
+#include "run/run_summary.hpp"
+#include "simulation/simulation.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_log.hpp"
 #include "swell/version.hpp"

@@ -1,4 +1,4 @@
-#include "output/probes.hpp"
+#include "run/probes.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "scene/json_locator.hpp"
+#include "json/json_locator.hpp"
 
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 
 namespace swell {
 

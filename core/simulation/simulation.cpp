@@ -1,6 +1,6 @@
 // Building a simulation from a resolved scene: only what the scene names is
 // loaded, allocated and run.
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
-#include "loop/scene_settings.hpp"
+#include "simulation/scene_settings.hpp"
 #include "neighbors/neighbour_list.hpp"
 #include "plugin/plugin_fault.hpp"
 #include "rigid/rigid_body.hpp"
@@ -39,7 +39,7 @@ struct FluidModel {
     double sound_speed = 0;                              // the eos's, asked once at set-up
     ArtificialViscosity viscosity;                       // alpha = 0 unless the scene asks for it
     DensityDiffusion diffusion;                          // none unless the scene asks for it
-    WallDensity wall_density = WallDensity::Continuity;  // /fluid/wall_density
+    WallDensity wall_density{};                          // /fluid/wall_density
     // The eos sampled, when extrapolated walls or Fourtakas's diffusion need it.
     EquationOfStateTable eos_table;
     ExtrapolatedWallPressure wall_pressure;  // set up for WallDensity::Extrapolated
@@ -111,7 +111,7 @@ class Simulation {
     // The names of the phases this scene runs, in loop order.
     const std::vector<std::string>& phases() const { return phases_; }
 
-    // Time-step limits from the current state (method.md, issue 3):
+    // Time-step limits from the current state (docs/method.md, the time step):
     // acoustic 0.5 h / (c + |u|max) (from the stability map) and force
     // 0.25 sqrt(h / |a|max).
     struct StepLimits {
@@ -134,6 +134,14 @@ class Simulation {
     double mean_density_deviation() const;  // mean |rho/rho0 - 1| over fluid points
 
   private:
+    // The steps of restoring a checkpoint, in order (simulation_checkpoint.cpp).
+    struct CheckpointRestoring;
+    void check_checkpoint_fits(const Json& header, const CheckpointRestoring& r) const;
+    void restore_points(const CheckpointContents& contents, const CheckpointRestoring& r);
+    void restore_clock(const Json& header, const CheckpointRestoring& r);
+    void restore_counts(const Json& header, Restored as, const CheckpointRestoring& r);
+    void restore_bodies(const Json& bodies, Restored as, const CheckpointRestoring& r);
+
     StepContext context();
     // "step N, t = T s: ", the start of every message about the run's state.
     std::string where() const;
@@ -195,14 +203,14 @@ class Simulation {
     NeighbourList neighbours_;
     PairTerms pair_terms_;
     std::vector<double> hydrostatic_gradient_;  // rho / c^2 per point, for Fourtakas's diffusion
-    int sort_every_ = 20;  // steps between sorts of the store into cell order; 0 = never
+    int sort_every_ = 0;  // /performance/sort_every: steps between sorts into cell order; 0 = never
     std::uint64_t interactions_ = 0;
     PhaseClock clock_;
     double dt_ = 0, end_time_ = 0, time_ = 0;
     std::int64_t step_ = 0;
     // /time/step_rule "cfl": each step from the state, no longer than fixed_dt_.
     bool cfl_steps_ = false;
-    double cfl_ = 0.2, fixed_dt_ = 0;
+    double cfl_ = 0, fixed_dt_ = 0;
     double previous_dt_ = 0;   // the step that brought the points to time_
     double first_cfl_dt_ = 0;  // this run's first CFL step, against which a collapse is judged
     // A fixed step's time is origin + (step - origin step) tau, not a running
@@ -210,7 +218,7 @@ class Simulation {
     // checkpoint's time is not a whole number of these steps.
     std::int64_t origin_step_ = 0;
     double origin_time_ = 0;
-    double min_density_ratio_ = 0.5, max_density_ratio_ = 1.5;
+    double min_density_ratio_ = 0, max_density_ratio_ = 0;  // /checks
     bool domain_open_ = false;
 };
 

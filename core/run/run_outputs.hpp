@@ -12,9 +12,9 @@
 #include <optional>
 #include <vector>
 
-#include "loop/simulation.hpp"
-#include "output/body_series.hpp"
-#include "output/probes.hpp"
+#include "simulation/simulation.hpp"
+#include "run/body_series.hpp"
+#include "run/probes.hpp"
 #include "output/progress.hpp"
 #include "output/series_file.hpp"
 #include "output/vtk_writer.hpp"

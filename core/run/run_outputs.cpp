@@ -1,4 +1,4 @@
-#include "loop/run_outputs.hpp"
+#include "run/run_outputs.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "errors.hpp"
-#include "loop/run_folder.hpp"
+#include "run/run_folder.hpp"
 #include "output/sample_schedule.hpp"
 
 namespace swell {

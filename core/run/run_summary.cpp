@@ -1,10 +1,10 @@
-#include "loop/run_summary.hpp"
+#include "run/run_summary.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 
-#include "loop/interruption.hpp"
+#include "run/interruption.hpp"
 
 namespace swell {
 

@@ -1,9 +1,9 @@
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 
 #include <set>
 #include <vector>
 
-#include "scene/json_locator.hpp"
+#include "json/json_locator.hpp"
 
 namespace swell {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "output/series_file.hpp"
 
 namespace swell {

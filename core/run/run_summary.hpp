@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "loop/run_outputs.hpp"
-#include "loop/runner.hpp"
+#include "run/run_outputs.hpp"
+#include "run/runner.hpp"
 
 namespace spdlog {
 class logger;

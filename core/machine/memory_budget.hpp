@@ -19,6 +19,8 @@ inline constexpr double memory_share = 0.8;
 
 // The most points a run can have: the neighbour list numbers them in 32 bits.
 inline constexpr double max_run_points = 4294967295.0;
+// The most cells the neighbour search can number (32-bit signed cell indices).
+inline constexpr double max_cells = 2147483647.0;
 // Bytes of one cell of the neighbour search's table (its first point's place).
 inline constexpr double bytes_per_cell = 4;
 

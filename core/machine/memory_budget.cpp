@@ -1,15 +1,14 @@
-#include "scene/memory_budget.hpp"
+#include "machine/memory_budget.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <numbers>
 
-#include "neighbors/cell_list.hpp"
-#include "output/atomic_file.hpp"
 
 namespace swell {
 
@@ -17,12 +16,13 @@ namespace {
 
 // A control group's limit in bytes ("max" or a number), or infinity.
 double cgroup_limit(const char* file) {
-    const std::optional<std::string> text = read_whole_file(file);
     double limit = std::numeric_limits<double>::infinity();
-    if (text) {
+    std::ifstream in(file);
+    std::string text;
+    if (in >> text) {
         char* end = nullptr;
-        const double value = std::strtod(text->c_str(), &end);
-        if (end != text->c_str() && value > 0)
+        const double value = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && value > 0)
             limit = value;
     }
     return limit;

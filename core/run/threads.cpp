@@ -1,4 +1,4 @@
-#include "loop/threads.hpp"
+#include "run/threads.hpp"
 
 #include <sched.h>
 

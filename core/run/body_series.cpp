@@ -1,4 +1,4 @@
-#include "output/body_series.hpp"
+#include "run/body_series.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "output/series_file.hpp"
 
 namespace swell {

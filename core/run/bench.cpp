@@ -1,4 +1,4 @@
-#include "loop/bench.hpp"
+#include "run/bench.hpp"
 
 #include <array>
 #include <chrono>
@@ -10,9 +10,9 @@
 #include <omp.h>
 #endif
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "fluid/fluid_fields.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 
 namespace swell {
 

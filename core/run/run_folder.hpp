@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "checkpoint/checkpoint_file.hpp"
+#include "simulation/checkpoint_file.hpp"
 
 namespace swell::run_folder {
 

@@ -1,4 +1,4 @@
-#include "loop/interruption.hpp"
+#include "run/interruption.hpp"
 
 #include <csignal>
 

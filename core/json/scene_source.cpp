@@ -1,8 +1,8 @@
-#include "scene/scene_source.hpp"
+#include "json/scene_source.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 
 namespace swell {
 

@@ -1,4 +1,4 @@
-#include "loop/scene_settings.hpp"
+#include "simulation/scene_settings.hpp"
 
 namespace swell {
 

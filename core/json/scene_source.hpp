@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
-#include "scene/json_locator.hpp"
+#include "json/json_locator.hpp"
 
 namespace swell {
 

@@ -1,7 +1,9 @@
 // The sections of a resolved scene that the simulation builds itself from,
 // each read once into a typed struct. The scene was checked against its spec
 // (scene/scene_spec.cpp) and every default filled in before this runs, so
-// reading cannot fail here; what is checked later (a body's degrees of
+// reading cannot fail here, and every member below is assigned from the
+// scene: none has a default of its own (a scene default lives in the spec
+// only, where `swell validate --print`, the schema and the reference read it); what is checked later (a body's degrees of
 // freedom, a box too small to hold a point) is checked where it is used, with
 // the JSON path kept alongside.
 #pragma once
@@ -36,18 +38,18 @@ struct TankSettings {
     Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     int layers = 0;  // 0: as many as cover the kernel's support
-    bool open_top = true;
+    bool open_top = false;
 };
 
 // /fluid, less its plugins (kernel, eos), which are made from their own sections.
 struct FluidSettings {
-    double rest_density = 1000, spacing = 0, smoothing_ratio = 1;
-    WallDensity wall_density = WallDensity::Continuity;
+    double rest_density = 0, spacing = 0, smoothing_ratio = 0;
+    WallDensity wall_density{};
     double artificial_viscosity = 0;
-    DensityDiffusion::Type density_diffusion = DensityDiffusion::Type::None;
-    double density_diffusion_delta = 0.1;
-    Precision precision = Precision::Double;
-    bool no_penetration = true;
+    DensityDiffusion::Type density_diffusion{};
+    double density_diffusion_delta = 0;
+    Precision precision{};
+    bool no_penetration = false;
     std::optional<Eigen::Vector3d> hydrostatic_surface;
     std::vector<PointBox> blocks;
 };
@@ -61,7 +63,7 @@ struct BodySettings {
     std::vector<std::string> hold_free, locked;  // degrees of freedom by name ("x", "ry", ...)
     bool volume_correction = false;
     double contact_period_steps = 0, contact_damping_ratio = 0;
-    ForceReading force_reading = ForceReading::Pressure;
+    ForceReading force_reading{};
     Eigen::Vector3d rotation_degrees = Eigen::Vector3d::Zero();  // about x, then y, then z
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), angular_velocity = Eigen::Vector3d::Zero();
     bool has_controller = false;
@@ -72,9 +74,9 @@ struct SceneSettings {
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
     double step = 0, end = 0;  // /time
     bool cfl_steps = false;    // /time/step_rule "cfl"
-    double cfl = 0.2;
-    double min_density_ratio = 0.5, max_density_ratio = 1.5;  // /checks
-    int sort_every = 20;                                      // /performance
+    double cfl = 0;
+    double min_density_ratio = 0, max_density_ratio = 0;  // /checks
+    int sort_every = 0;                                   // /performance
     std::optional<FluidSettings> fluid;                       // absent without /fluid
     std::vector<PointBox> walls;
     std::vector<TankSettings> tanks;

@@ -1,7 +1,7 @@
 // The time loop. One call of Simulation::step() is one time step of the
-// algorithm (design.md, "One step of the time loop"); each phase is a named
-// member function below, timed under its name. A phase whose physics the scene
-// does not name returns at once.
+// algorithm (docs/method.md, section 2.4, "One step of the time loop"); each
+// phase is a named member function below, timed under its name. A phase whose
+// physics the scene does not name returns at once.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "fluid/fluid_fields.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "fluid/leapfrog.hpp"
-#include "loop/simulation.hpp"
+#include "simulation/simulation.hpp"
 #include "plugin/finite_outputs.hpp"
 #include "rigid/rigid_coupling.hpp"
 #include "rigid/step_change.hpp"

@@ -1,4 +1,4 @@
-#include "loop/run_folder.hpp"
+#include "run/run_folder.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
-#include "scene/input_json.hpp"
+#include "json/input_json.hpp"
 
 namespace swell::run_folder {
 
