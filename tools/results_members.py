@@ -3,6 +3,7 @@
 
     /usr/bin/python3 tools/results_members.py [SWEEP_DIR ...] [--csv docs/results/members.csv]
     /usr/bin/python3 tools/results_members.py --columns     # the columns, as a Markdown table
+    /usr/bin/python3 tools/results_members.py --times       # each sweep's time, from the CSV
 
 Each SWEEP_DIR is a folder `swell sweep` wrote (tools/table1.sh and
 tools/controllers.sh write them under runs/: runs/table1, runs/controllers,
@@ -83,6 +84,7 @@ COLUMNS = [
     ("jobs", "int", "members at once in the sweep call that ran it (swell sweep --jobs)"),
     ("threads", "int", "threads per member, where the sweep's log says (a --jobs 1 call runs "
      "members with OpenMP's default: one thread per core)"),
+    ("started", "text", "when the member's run began (its last start or resume in sweep_log.txt)"),
     ("machine", "text", "where the CSV's rows were made (the tools make them right after the sweep)"),
     ("points", "int", "points at the end"),
     ("fluid_at_start", "int", "fluid points at the start"),
@@ -143,34 +145,44 @@ def machine():
 
 def settle_of(scene_name):
     """The seconds under control the controllers' measures leave out: the
-    first second in a steady wave (the issue's measure), none in the paper's
+    first second in a steady wave (the steady wave's measure), none in the paper's
     window (Table 1 judges all of it). tools/controllers.sh uses the same."""
     return 1.0 if scene_name.startswith("steady_wave") else 0.0
 
 
 def sweep_calls(folder):
-    """{member: (jobs, threads)} from sweep_log.txt: the call of `swell sweep`
-    that last ran or resumed each member. A --jobs call logs 'N members at
-    once, M threads each'; a call without it ran one at a time (threads:
-    OpenMP's default, None here). A member logged before any call's first
-    line is left out."""
+    """{member: (jobs, threads, started)} from sweep_log.txt: the call of
+    `swell sweep` that last ran or resumed each member, and when. A --jobs call
+    logs 'N members at once, M threads each'; a call without it ran one at a
+    time (threads: OpenMP's default, None here). Jobs and threads are None for
+    a member logged before any call's first line."""
     log = Path(folder) / "sweep_log.txt"
     calls = {}
     if not log.exists():
         return calls
-    call = None
+    call = {"jobs": None, "threads": None}
     for line in log.read_text(errors="replace").splitlines():
         if re.search(r"info: sweep .* members? into ", line):
             call = {"jobs": 1, "threads": None}
             continue
         m = re.search(r"info: (\d+) members? at once, (\d+) threads? each", line)
-        if m and call is not None:
+        if m:
             call["jobs"], call["threads"] = int(m.group(1)), int(m.group(2))
             continue
-        m = re.search(r"info: member '([^']+)' \(\d+/\d+\): (running|resuming its run)", line)
-        if m and call is not None:
-            calls[m.group(1)] = call
-    return {k: (v["jobs"], v["threads"]) for k, v in calls.items()}
+        m = re.search(r"^\[(\d{4}-\d\d-\d\d) (\d\d:\d\d:\d\d)[^]]*\] info: member '([^']+)' "
+                      r"\(\d+/\d+\): (running|resuming its run)", line)
+        if m:
+            calls[m.group(3)] = (call, f"{m.group(1)}T{m.group(2)}")
+    return {k: (c["jobs"], c["threads"], started) for k, (c, started) in calls.items()}
+
+
+def when(rows):
+    """'2026-12-17' or '2026-12-17 to 2026-12-18': the days the rows' members
+    started on."""
+    days = sorted({r["started"][:10] for r in rows if r.get("started")})
+    if not days:
+        return "on a day not logged"
+    return days[0] if len(days) == 1 else f"{days[0]} to {days[-1]}"
 
 
 def controller_label(c):
@@ -293,7 +305,7 @@ def member_row(folder, entry, calls, sha, where, board=True):
     row = dict.fromkeys(NAMES)
     row.update(sweep=sweep_name(folder), member=entry["name"], status=entry.get("status"),
                message=entry.get("error") or None, machine=where, start_state_sha256=sha)
-    row["jobs"], row["threads"] = calls.get(entry["name"], (None, None))
+    row["jobs"], row["threads"], row["started"] = calls.get(entry["name"], (None, None, None))
     scene = None
     try:
         scene = json.loads((path / "scene.resolved.json").read_text())
@@ -452,17 +464,43 @@ def merge(old, new):
     return sorted(rows, key=lambda r: (order.get(r["sweep"], len(SWEEPS)), first_seen[r["sweep"]]))
 
 
+def print_times(rows):
+    """Per sweep: its members, how they ran (jobs x threads), the sum of their
+    wall seconds, their work (particle-steps: points x steps, from each
+    member's rate and wall time) and the median rate of those that finished."""
+    print("| sweep | members (finished) | jobs x threads | member runs in all | particle-steps "
+          "| median particle-steps/s of a finished member |")
+    print("|---|---|---|---|---|---|")
+    for sweep in dict.fromkeys(r["sweep"] for r in rows):
+        rs = [r for r in rows if r["sweep"] == sweep]
+        ran = [r for r in rs if r["wall_seconds"] is not None]
+        wall = sum(r["wall_seconds"] for r in ran)
+        work = sum(r["wall_seconds"] * (r["particle_steps_per_second"] or 0) for r in ran)
+        rates = [r["particle_steps_per_second"] for r in ran
+                 if r["status"] == "finished" and r["particle_steps_per_second"]]
+        how = ", ".join(f"{j or '?'} x {t or '?'}" for j, t in dict.fromkeys((r["jobs"], r["threads"])
+                                                                               for r in ran))
+        print(f"| {sweep} | {len(rs)} ({sum(r['status'] == 'finished' for r in rs)}) | {how} "
+              f"| {wall:.0f} s ({wall / 3600:.2f} h) | {work:.3g} "
+              f"| {np.median(rates) if rates else float('nan'):.3g} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("sweeps", nargs="*", type=Path, help="sweep folders (default: runs/NAME)")
     parser.add_argument("--csv", type=Path, default=DEFAULT_CSV)
     parser.add_argument("--machine", help="where the members ran (default: this machine)")
     parser.add_argument("--columns", action="store_true", help="print the columns as Markdown")
+    parser.add_argument("--times", action="store_true",
+                        help="print each sweep's time from the CSV (members' wall seconds and work)")
     args = parser.parse_args()
     if args.columns:
         print("| column | meaning |\n|---|---|")
         for name, _, meaning in COLUMNS:
             print(f"| `{name}` | {meaning} |")
+        return
+    if args.times:
+        print_times(read_csv(args.csv))
         return
     folders = args.sweeps or [REPO / "runs" / s for s in SWEEPS if (REPO / "runs" / s / "sweep.json").exists()]
     if not folders:

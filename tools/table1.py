@@ -1,14 +1,23 @@
 #!/usr/bin/env python3
-"""The paper's Table 1, Figure 5 and Figure 6 from swell sweep folders.
+"""The paper's Table 1, Figure 5 and Figure 6 from swell sweep folders, or
+the table alone from the CSV of every member.
 
     /usr/bin/python3 tools/table1.py runs/table1 [runs/table1_extended] --out docs/results/table1.md
+    /usr/bin/python3 tools/table1.py --members docs/results/members.csv --sweep table1 \
+        [--sweep table1_extended] --out docs/results/table1.md
 
-Each SWEEP_DIR is a folder `swell sweep` wrote: sweep.json names every member
-and its overrides; MEMBER/summary.json holds the member's error, the paper's
-mean |Z - Z~| over every step after release (bodies/board/
-mean_abs_tracking_error), and MEMBER/board.csv its Z(t). A member is placed
-by its controller's mu, target_theta and target_z, read from its resolved
-scene (MEMBER/scene.resolved.json), so the overrides may come in any form.
+Each SWEEP_DIR is a folder `swell sweep` wrote (tools/table1.sh writes them
+under runs/): sweep.json names every member and its overrides;
+MEMBER/summary.json holds the member's error, the paper's mean |Z - Z~| over
+every step after release (bodies/board/mean_abs_tracking_error), and
+MEMBER/board.csv its Z(t). A member is placed by its controller's mu,
+target_theta and target_z, read from its resolved scene
+(MEMBER/scene.resolved.json), so the overrides may come in any form
+(tools/results_members.py reads them). With --members the same figures come
+from the CSV tools/results_members.py writes (docs/results/members.csv, the
+rows of the sweeps named): the page's text and STEM.csv are those the
+folders give, digit for digit; the figures need the members' board.csv and
+are left as they are. Either way it takes seconds.
 
 Writes, next to --out (a Markdown file):
   - the table in the paper's layout: rows mu, columns theta~, each cell the
@@ -26,13 +35,13 @@ Writes, next to --out (a Markdown file):
     seconds), what the table is computed from.
 A cell some of whose members have not finished is left out of the table and
 its sums, and listed. --check compares every cell with the members'
-summaries again and fails (exit 1) where they differ (used by the CI test).
+summaries again and fails (exit 1) where they differ (used by the CI test;
+sweep folders only).
 Uses only Debian's python3-numpy and python3-matplotlib.
 """
 import argparse
 import csv
 import json
-import platform
 import sys
 from pathlib import Path
 
@@ -40,6 +49,8 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
 PAPER = REPO / "tests" / "data" / "septiawan_table1.csv"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import results_members  # noqa: E402  (a member's row, and the CSV of every member)
 
 
 def read_paper():
@@ -50,41 +61,35 @@ def read_paper():
     return {(float(r[0]), t): float(v) for r in rows[1:] for t, v in zip(thetas, r[1:])}
 
 
+def table_row(r, folder=None):
+    """A member as this table uses it, from its row (tools/results_members.py)."""
+    placed = all(r[k] is not None for k in ("mu", "target_theta", "target_z"))
+    return {"sweep": r["sweep"], "name": r["member"], "folder": folder, "status": r["status"],
+            "mu": float(r["mu"]) if placed else None,
+            "theta": float(r["target_theta"]) if placed else None,
+            "z": float(r["target_z"]) if placed else None,
+            "end": r["end"], "error": r["mean_abs_tracking_error"], "steps": r["steps"],
+            "wall_seconds": r["wall_seconds"],
+            "particle_steps_per_second": r["particle_steps_per_second"],
+            "message": r["message"] or "", "machine": r["machine"], "started": r["started"]}
+
+
 def read_members(folders):
-    """Every member of every sweep folder, as a dict."""
+    """Every member of every sweep folder."""
     members = []
     for folder in folders:
-        index = json.loads((folder / "sweep.json").read_text())
-        for m in index["members"]:
-            path = folder / m["name"]
-            row = {"sweep": folder.name, "name": m["name"], "folder": path, "status": m["status"]}
-            try:
-                scene = json.loads((path / "scene.resolved.json").read_text())
-                c = scene["bodies"][0]["controller"]
-                row.update(mu=float(c["mu"]), theta=float(c["target_theta"]),
-                           z=float(c["target_z"]), end=float(scene["time"]["end"]))
-            except (OSError, KeyError, ValueError):
-                # Not run yet: its controller's values from the sweep's overrides.
-                o = m.get("set", {})
-                key = "/bodies/0/controller/"
-                if all(key + k in o for k in ("mu", "target_theta", "target_z")):
-                    row.update(mu=float(o[key + "mu"]), theta=float(o[key + "target_theta"]),
-                               z=float(o[key + "target_z"]), end=None)
-                else:
-                    row.update(mu=None, theta=None, z=None, end=None)
-            try:
-                s = json.loads((path / "summary.json").read_text())
-                row["status"] = s["status"]
-                row["error"] = s.get("bodies", {}).get("board", {}).get("mean_abs_tracking_error")
-                row["steps"] = s.get("steps")
-                row["wall_seconds"] = s.get("wall_seconds")
-                row["particle_steps_per_second"] = s.get("particle_steps_per_second")
-                row["message"] = s.get("error", "")
-            except (OSError, ValueError):
-                row.update(error=None, steps=None, wall_seconds=None,
-                           particle_steps_per_second=None, message=m.get("error", ""))
-            members.append(row)
+        members += [table_row(r, folder / r["member"]) for r in results_members.read_sweep(folder)]
     return members
+
+
+def read_members_csv(path, sweeps):
+    """The members of the sweeps named, from the CSV of every member."""
+    rows = results_members.read_csv(path, set(sweeps))
+    missing = [s for s in sweeps if not any(r["sweep"] == s for r in rows)]
+    if missing:
+        sys.exit(f"table1.py: {path} has no member of {', '.join(missing)}")
+    order = {s: k for k, s in enumerate(sweeps)}
+    return [table_row(r) for r in sorted(rows, key=lambda r: order[r["sweep"]])]
 
 
 def cells_of(members):
@@ -254,37 +259,42 @@ def plots(members, values, mus, thetas, zs, theta6, stem):
     plt.close(fig)
 
 
-def machine():
-    model = "?"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    import os
-    return f"{platform.node()}: {os.cpu_count()} cores, {model}"
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("sweeps", nargs="+", type=Path)
+    parser.add_argument("sweeps", nargs="*", type=Path, help="sweep folders (runs/table1 ...)")
+    parser.add_argument("--members", type=Path, metavar="CSV",
+                        help="instead of sweep folders, the CSV of every member "
+                        "(docs/results/members.csv) and the sweeps named by --sweep")
+    parser.add_argument("--sweep", action="append", default=[], metavar="NAME",
+                        help="with --members: a sweep whose members make the table (repeatable)")
     parser.add_argument("--out", type=Path, default=Path("docs/results/table1.md"))
     parser.add_argument("--command", default=None,
-                        help="the command that made the sweep folders, for the page")
+                        help="the command that ran the sweeps, for the page")
     parser.add_argument("--check", action="store_true",
                         help="fail unless every cell equals the mean of its members' summaries")
     parser.add_argument("--no-plots", action="store_true")
-    parser.add_argument("--compare", action="append", default=[], metavar="LABEL=SWEEP_DIR",
-                        help="a comparison row: the cells of another sweep beside ours")
+    parser.add_argument("--compare", action="append", default=[], metavar="LABEL=SWEEP",
+                        help="a comparison row: the cells of another sweep beside ours "
+                        "(its folder, or with --members its name)")
     args = parser.parse_args()
+    if bool(args.sweeps) == bool(args.members):
+        parser.error("give sweep folders or --members CSV --sweep NAME, one of the two")
+    if args.members and not args.sweep:
+        parser.error("--members needs --sweep NAME (table1, table1_extended, ...)")
+    if args.members and args.check:
+        parser.error("--check compares the table with the members' summary.json: give sweep folders")
 
-    members = read_members(args.sweeps)
+    if args.members:
+        members = read_members_csv(args.members, args.sweep)
+        made_by = (f"tools/table1.py --members {args.members} "
+                   + " ".join(f"--sweep {s}" for s in args.sweep) + f" --out {args.out}")
+    else:
+        members = read_members(args.sweeps)
+        made_by = f"tools/table1.py {' '.join(map(str, args.sweeps))} --out {args.out}"
     placed = [m for m in members if m["mu"] is not None]
     if not placed:
         sys.exit("table1.py: no member with an ode_inclination controller in " +
-                 ", ".join(map(str, args.sweeps)))
+                 ", ".join(map(str, args.sweeps or args.sweep)))
     mus = sorted({m["mu"] for m in placed})
     thetas = sorted({m["theta"] for m in placed}, reverse=True)
     zs = sorted({m["z"] for m in placed})
@@ -321,8 +331,8 @@ def main():
              if m["status"] == "finished" and m["particle_steps_per_second"]]
     done = sum(1 for m in placed if m["status"] == "finished")
     lines = [f"# Table 1: the paper's sweep, run by swell\n",
-             f"Made by `tools/table1.py {' '.join(map(str, args.sweeps))} --out {args.out}`"
-             + (f" from the sweep folders of `{args.command}`" if args.command else "") + ".\n",
+             f"Made by `{made_by}`"
+             + (f" from the members `{args.command}` ran" if args.command else "") + ".\n",
              f"- Members: {done} of {len(placed)} finished; mu in {{{', '.join(f'{x:g}' for x in mus)}}}, "
              f"theta~ in {{{', '.join(f'{x:g}' for x in thetas)}}}, Z~ in {{{', '.join(f'{x:g}' for x in zs)}}}.",
              f"- Window: every member from the relaxed state at t = 1.5 s to t = "
@@ -332,7 +342,8 @@ def main():
              "(summary.json, `bodies/board/mean_abs_tracking_error`), each cell the mean over Z~.",
              f"- Wall time: {wall / 3600:.2f} h of member runs in all"
              + (f", median {np.median(rates):.3g} particle-steps/s per member" if rates else "")
-             + f"; table made on {machine()}.\n"]
+             + f"; members run {results_members.when(placed)} on "
+             + (", ".join(sorted({m["machine"] for m in placed if m["machine"]})) or "?") + ".\n"]
     lines.append(markdown_table(values, mus, thetas, "Ours (mean over Z~ of mean |Z - Z~|)"))
     if incomplete:
         counts = {(mu, t): (sum(1 for m in placed if m["mu"] == mu and m["theta"] == t
@@ -359,8 +370,13 @@ def main():
                          f"{m['status']} | {stop_of(m.get('message', '')) if m['status'] == 'failed' else ''} |"
                          for m in stopped) + "\n\n</details>\n")
     for spec in args.compare:
-        label, folder = spec.split("=", 1)
-        other = [m for m in read_members([Path(folder)]) if m["mu"] is not None]
+        label, where = spec.split("=", 1)
+        if args.members:
+            other = read_members_csv(args.members, [where])
+        else:
+            other = read_members([Path(where)])
+            where = results_members.sweep_name(where)
+        other = [m for m in other if m["mu"] is not None]
         ocells, oincomplete = cells_of(other)
         ozs = sorted({m["z"] for m in other})
         ovalues = table_of(ocells, oincomplete, ozs)
@@ -373,7 +389,7 @@ def main():
                 if k in bound else "not finished")
             rows.append(f"| mu = {k[0]:g}, theta~ = {k[1]:g} | {fmt(values.get(k)) or 'not finished'} | "
                         f"{theirs} | {fmt(paper.get(k))} |")
-        lines.append(f"**Comparison row: {label}** ({folder}, Z~ in "
+        lines.append(f"**Comparison row: {label}** (sweep {where}, Z~ in "
                      f"{{{', '.join(f'{z:g}' for z in ozs)}}})\n\n" + "\n".join(rows) + "\n")
     pmus = sorted({k[0] for k in paper})
     pthetas = sorted({k[1] for k in paper}, reverse=True)
@@ -392,14 +408,21 @@ def main():
             f"the paper's theta~ = {paper_choice['theta_ce']:g}, mu = {paper_choice['mu_ce']:g}.\n")
     theta6 = ours["theta_ce"] if ours and ours["theta_ce"] is not None else (
         ours["best"][1] if ours else thetas[0])
-    if not args.no_plots:
+    name = Path(stem).name
+    drawn = not args.no_plots and not args.members  # the figures need the members' board.csv
+    if drawn:
         plots(placed, values, mus, thetas, zs, theta6, stem)
-        name = Path(stem).name
-        lines.append(f"![Figure 5]({name}_fig5.png)\n\n![Figure 6]({name}_fig6.png)\n\n"
-                     f"![Heat map]({name}_heatmap.png)\n")
-    lines.append(f"Every member's numbers: [{Path(stem).name}.csv]({Path(stem).name}.csv).\n")
+    figures = [(title, f"{name}_{suffix}.png") for title, suffix in
+               (("Figure 5", "fig5"), ("Figure 6", "fig6"), ("Heat map", "heatmap"))]
+    if drawn or all((args.out.parent / f).exists() for _, f in figures):
+        lines.append("\n\n".join(f"![{title}]({f})" for title, f in figures) + "\n")
+    every = f"Every member's numbers: [{name}.csv]({name}.csv)"
+    if (args.out.parent / "members.csv").exists():
+        every += ("; every member of every sweep, with how it ran: [members.csv](members.csv) "
+                  "(README.md says how to regenerate them)")
+    lines.append(every + ".\n")
     args.out.write_text("\n".join(lines))
-    print(f"wrote {args.out}" + ("" if args.no_plots else f" and {stem}_fig5.png, _fig6.png, _heatmap.png"))
+    print(f"wrote {args.out}" + (f" and {stem}_fig5.png, _fig6.png, _heatmap.png" if drawn else ""))
     if ours:
         print(f"best cell: mu = {ours['best'][0]:g}, theta~ = {ours['best'][1]:g}: "
               f"{ours['best_error']:.4e}")

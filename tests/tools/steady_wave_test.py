@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/steady_wave.py judges a wave as issue 17 asks: run folders made here
+"""tools/steady_wave.py judges a wave by the steady-wave test: run folders made here
 with known gauges and counts. A wave whose gauges wander by well under 2h and
 whose count stays within 2% is steady; one gauge that rises by 3h over the
 interval, a count that grows by 3%, a run that failed, or a point balance that
