@@ -60,8 +60,8 @@ def write_member(folder, controller, scene_name, status="finished", error=None, 
     z = np.where(held == 1, -0.27, controller["target_z"] + offset)
     x = np.where(held == 1, 0.0, drift * (t - release) / (end - release))
     theta = np.full_like(t, -0.15)
-    header = "time,x,Z,held,theta,theta_hat,T"
-    np.savetxt(folder / "board.csv", np.column_stack([t, x, z, held, theta, theta + 0.05, 0.1 + 0 * t]),
+    header = "time,x,z,Z,held,theta,theta_hat,T"  # z: the position, Z: the controller's
+    np.savetxt(folder / "board.csv", np.column_stack([t, x, z, z, held, theta, theta + 0.05, 0.1 + 0 * t]),
                delimiter=",", header=header, comments="", fmt="%.10g")
     levels = [np.full_like(t, -0.1 + 0.01 * k) for k in range(GAUGES)]
     if not steady:
@@ -228,6 +228,9 @@ def main():
           "the pages differ")
     check("table1.csv the same from the CSV", (work / "folders" / "table1.csv").read_text()
           == (pages / "table1.csv").read_text())
+    rc, out = run([sys.executable, TOOLS / "table1.py", t1, "--out", work / "drawn" / "table1.md"])
+    check("table1.py draws its figures", rc == 0 and all((work / "drawn" / f).is_file() for f in
+          ("table1_fig5.png", "table1_fig6.png", "table1_heatmap.png")), out)
     check("table1.md's cell", "| 2 | 4.00e-02 |" not in csv_page and "| 2 |  |" in csv_page
           and "table1/member_001 | 2 | -0.07 | -0.3 | failed | left through y = 0.3 at t = 1.92 s" in csv_page,
           csv_page)
