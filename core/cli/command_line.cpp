@@ -1,6 +1,7 @@
 #include "cli/command_line.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <optional>
 
@@ -101,8 +102,7 @@ const std::vector<Option>& options() {
          [](A& a, V v) { a.steps = count(v, "--steps"); }},
         {"--warmup", "N", "unmeasured steps before them (default 5)",
          [](A& a, V v) { a.warmup = count(v, "--warmup"); }},
-        {"--help", nullptr, "this text",
-         [](A& a, V) { a.help = true; }},
+        {"--help", nullptr, "this text", [](A& a, V) { a.help = true; }},
     };
     return all;
 }
@@ -253,9 +253,11 @@ std::string synopsis(const Command& c, const char* first_prefix, const char* nex
     while (true) {
         const std::size_t end = lines.find('\n', start);
         const std::string line = lines.substr(start, end - start);
-        text.append(first ? first_prefix : next_prefix).append("swell ").append(c.name);
-        if (!line.empty())
-            text.append(" ").append(line);
+        text.append(first ? first_prefix : next_prefix);
+        if (!line.empty() && line[0] == ' ')  // the previous form, continued
+            text.append(std::string(6 + std::strlen(c.name), ' ')).append(line.substr(1));
+        else
+            text.append("swell ").append(c.name).append(line.empty() ? "" : " " + line);
         text.append("\n");
         first = false;
         if (end == std::string::npos)
@@ -346,16 +348,30 @@ std::string unfolded(const std::string& text) {
     return out;
 }
 
-// A Markdown table cell: no '|' may end it early.
-std::string cell(const std::string& text) {
+// Text for Markdown: '<' and '>' shown as themselves (runs/<name> is not
+// an HTML tag), and in a table cell no '|' ending the cell early.
+std::string markdown(const std::string& text, bool in_cell = false) {
     std::string out;
     for (char c : text) {
-        if (c == '|')
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '|' && in_cell)
             out += "\\|";
         else
             out += c;
     }
     return out;
+}
+std::string cell(const std::string& text) {
+    return markdown(text, true);
+}
+// A sentence from a fragment of help: "run a scene" -> "Run a scene".
+std::string sentence(std::string text) {
+    if (!text.empty() && text[0] >= 'a' && text[0] <= 'z')
+        text[0] = static_cast<char>(text[0] - 'a' + 'A');
+    return text;
 }
 
 }  // namespace
@@ -366,14 +382,15 @@ std::string overview() {
         text += synopsis(c, "  ", "  ");
         text += indented(c.summary, "        ");
     }
-    text += "\n"
-            "options:\n"
-            "  --help       this text; 'swell COMMAND --help' (or 'swell help COMMAND'):\n"
-            "               that command's options\n"
-            "  --version    the version of swell and of its plugin ABI\n"
-            "\n";
-    text += std::string(plugin_search_text) + "\n\n" + signals_text + "\n\n" + exit_codes_text +
-            "\n";
+    text +=
+        "\n"
+        "options:\n"
+        "  --help       this text; 'swell COMMAND --help' (or 'swell help COMMAND'):\n"
+        "               that command's options\n"
+        "  --version    the version of swell and of its plugin ABI\n"
+        "\n";
+    text +=
+        std::string(plugin_search_text) + "\n\n" + signals_text + "\n\n" + exit_codes_text + "\n";
     return text;
 }
 
@@ -413,19 +430,20 @@ std::string commands_reference_markdown() {
     for (const auto& c : commands())
         md += "| [`" + std::string(c.name) + "`](#swell-" + c.name + ") | " +
               cell(unfolded(c.summary)) + " |\n";
-    md += "\n" + unfolded(plugin_search_text) + "\n\n" + unfolded(signals_text) + "\n\n" +
+    md += "\n" + sentence(unfolded(plugin_search_text)) + "\n\n" + unfolded(signals_text) + "\n\n" +
           "Exit codes: `0` ok, `1` the run failed, `2` bad input (scene, command line,\n"
           "plugin), `3` interrupted (resume with `swell run --resume DIR` or the same\n"
           "`swell sweep`).\n";
     for (const auto& c : commands()) {
         md += "\n## swell " + std::string(c.name) + "\n\n```\n" + synopsis(c, "", "") + "```\n\n";
-        md += unfolded(c.summary) + ".\n";
+        md += sentence(markdown(unfolded(c.summary))) + ".\n";
         if (*c.details)
-            md += "\n" + unfolded(c.details) + "\n";
+            md += "\n" + markdown(unfolded(c.details)) + "\n";
         md += "\n| option | meaning |\n|---|---|\n";
         for (const auto& name_taken : c.takes) {
             const Option& o = find_option(name_taken);
-            std::string left = std::string("`") + o.name + (o.value ? std::string(" ") + o.value : "") + "`";
+            std::string left =
+                std::string("`") + o.name + (o.value ? std::string(" ") + o.value : "") + "`";
             md += "| " + cell(left) + " | " + cell(o.help) + " |\n";
         }
     }
@@ -482,16 +500,16 @@ const Option& option_taken(const Command& command, const std::string& name) {
             "'swell sweep' takes its overrides from the sweep file; --set and --from do not "
             "go with it (the sweep's \"set\" and \"from\" do)");
     const auto& all = options();
-    const auto known = std::find_if(all.begin(), all.end(),
-                                    [&](const Option& o) { return name == o.name; });
-    const bool taken = std::find(command.takes.begin(), command.takes.end(), name) !=
-                       command.takes.end();
+    const auto known =
+        std::find_if(all.begin(), all.end(), [&](const Option& o) { return name == o.name; });
+    const bool taken =
+        std::find(command.takes.begin(), command.takes.end(), name) != command.takes.end();
     if (known != all.end() && taken)
         return *known;
-    std::string message = known == all.end()
-                              ? "unknown option '" + name + "' for 'swell " + command.name + "'"
-                              : "'swell " + std::string(command.name) + "' takes no option '" +
-                                    name + "'";
+    std::string message =
+        known == all.end()
+            ? "unknown option '" + name + "' for 'swell " + command.name + "'"
+            : "'swell " + std::string(command.name) + "' takes no option '" + name + "'";
     message += "; its options: " + join_names(command.takes);
     if (auto near = closest_match(name, command.takes))
         message += "; did you mean '" + *near + "'?";

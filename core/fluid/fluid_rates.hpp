@@ -48,7 +48,7 @@ struct ArtificialViscosity {
 struct DensityDiffusion {
     enum class Type { None, MolteniColagrossi, Fourtakas };
     Type type = Type::None;  // None: the continuity loop has no diffusion term at all
-    double delta = 0;  // the scene's /fluid/density_diffusion_delta
+    double delta = 0;        // the scene's /fluid/density_diffusion_delta
     double h = 0, sound_speed = 0;
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
     // Fourtakas: k = rho / c^2(rho) of every point (the caller's, per step).

@@ -9,7 +9,6 @@
 #include <limits>
 #include <numbers>
 
-
 namespace swell {
 
 namespace {

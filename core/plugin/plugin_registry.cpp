@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
+#include "json/input_json.hpp"
 #include "output/atomic_file.hpp"
 #include "plugin/closest_match.hpp"
-#include "json/input_json.hpp"
 #include "swell/abi.hpp"
 
 namespace swell {

@@ -10,8 +10,8 @@
 #include <omp.h>
 #endif
 
-#include "simulation/checkpoint_file.hpp"
 #include "fluid/fluid_fields.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "simulation/simulation.hpp"
 
 namespace swell {

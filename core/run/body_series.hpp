@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "simulation/simulation.hpp"
 #include "output/series_file.hpp"
+#include "simulation/simulation.hpp"
 
 namespace swell {
 

@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "simulation/simulation.hpp"
 #include "output/series_file.hpp"
+#include "simulation/simulation.hpp"
 
 namespace swell {
 

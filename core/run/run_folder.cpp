@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.hpp"
-#include "output/atomic_file.hpp"
 #include "json/input_json.hpp"
+#include "output/atomic_file.hpp"
 
 namespace swell::run_folder {
 

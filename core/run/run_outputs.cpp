@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "errors.hpp"
-#include "run/run_folder.hpp"
 #include "output/sample_schedule.hpp"
+#include "run/run_folder.hpp"
 
 namespace swell {
 

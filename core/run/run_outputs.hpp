@@ -12,12 +12,12 @@
 #include <optional>
 #include <vector>
 
-#include "simulation/simulation.hpp"
-#include "run/body_series.hpp"
-#include "run/probes.hpp"
 #include "output/progress.hpp"
 #include "output/series_file.hpp"
 #include "output/vtk_writer.hpp"
+#include "run/body_series.hpp"
+#include "run/probes.hpp"
+#include "simulation/simulation.hpp"
 
 namespace spdlog {
 class logger;

@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "output/atomic_file.hpp"
+#include "output/run_log.hpp"
 #include "run/interruption.hpp"
 #include "run/run_folder.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_summary.hpp"
 #include "simulation/simulation.hpp"
-#include "output/atomic_file.hpp"
-#include "output/run_log.hpp"
 #include "swell/version.hpp"
 
 namespace swell {

@@ -7,8 +7,8 @@
 
 #include "geometry/lattice_range.hpp"
 #include "geometry/tank.hpp"
-#include "neighbors/cell_list.hpp"
 #include "machine/memory_budget.hpp"
+#include "neighbors/cell_list.hpp"
 
 namespace swell {
 

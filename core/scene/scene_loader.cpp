@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "output/atomic_file.hpp"
 #include "json/input_json.hpp"
+#include "output/atomic_file.hpp"
 #include "scene/placement_check.hpp"
 #include "scene/plain_name.hpp"
 #include "scene/point_estimate.hpp"

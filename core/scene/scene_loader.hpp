@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "plugin/plugin_registry.hpp"
 #include "json/scene_source.hpp"
+#include "plugin/plugin_registry.hpp"
 
 namespace swell {
 

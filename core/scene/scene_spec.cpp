@@ -209,7 +209,8 @@ std::vector<ParameterSpec> make_scene_members() {
                 choice("force_reading", {"pressure", "literal"})
                     .default_value("pressure")
                     .describe("'pressure': f_i from the pressure only and the weight at the "
-                              "centre of mass (docs/method.md, section 5.2); 'literal': the paper's formula "
+                              "centre of mass (docs/method.md, section 5.2); 'literal': the "
+                              "paper's formula "
                               "as printed, with -m_i c_V b_i and no separate weight"),
             })
             .default_value(Json::array())

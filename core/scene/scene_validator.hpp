@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "plugin/plugin_registry.hpp"
 #include "json/scene_source.hpp"
+#include "plugin/plugin_registry.hpp"
 #include "swell/parameters.hpp"
 
 namespace swell {

@@ -3,8 +3,8 @@
 #include <cstring>
 
 #include "errors.hpp"
-#include "output/atomic_file.hpp"
 #include "json/input_json.hpp"
+#include "output/atomic_file.hpp"
 
 namespace swell {
 

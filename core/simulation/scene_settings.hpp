@@ -3,9 +3,9 @@
 // (scene/scene_spec.cpp) and every default filled in before this runs, so
 // reading cannot fail here, and every member below is assigned from the
 // scene: none has a default of its own (a scene default lives in the spec
-// only, where `swell validate --print`, the schema and the reference read it); what is checked later (a body's degrees of
-// freedom, a box too small to hold a point) is checked where it is used, with
-// the JSON path kept alongside.
+// only, where `swell validate --print`, the schema and the reference read it); what is checked
+// later (a body's degrees of freedom, a box too small to hold a point) is checked where it is used,
+// with the JSON path kept alongside.
 #pragma once
 
 #include <Eigen/Core>
@@ -77,7 +77,7 @@ struct SceneSettings {
     double cfl = 0;
     double min_density_ratio = 0, max_density_ratio = 0;  // /checks
     int sort_every = 0;                                   // /performance
-    std::optional<FluidSettings> fluid;                       // absent without /fluid
+    std::optional<FluidSettings> fluid;                   // absent without /fluid
     std::vector<PointBox> walls;
     std::vector<TankSettings> tanks;
     std::vector<BodySettings> bodies;

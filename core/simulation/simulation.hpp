@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "simulation/checkpoint_file.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "fluid/kernel_table.hpp"
-#include "simulation/scene_settings.hpp"
 #include "neighbors/neighbour_list.hpp"
 #include "plugin/plugin_fault.hpp"
 #include "rigid/rigid_body.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/checkpoint_file.hpp"
+#include "simulation/scene_settings.hpp"
 #include "swell/boundary_condition.hpp"
 #include "swell/domain.hpp"
 #include "swell/equation_of_state.hpp"
@@ -36,10 +36,10 @@ struct FluidModel {
     PluginOrigin kernel_origin, eos_origin;  // who they are, for messages about their faults
     KernelTable table;
     double rest_density = 0, spacing = 0, h = 0, point_mass = 0;
-    double sound_speed = 0;                              // the eos's, asked once at set-up
-    ArtificialViscosity viscosity;                       // alpha = 0 unless the scene asks for it
-    DensityDiffusion diffusion;                          // none unless the scene asks for it
-    WallDensity wall_density{};                          // /fluid/wall_density
+    double sound_speed = 0;         // the eos's, asked once at set-up
+    ArtificialViscosity viscosity;  // alpha = 0 unless the scene asks for it
+    DensityDiffusion diffusion;     // none unless the scene asks for it
+    WallDensity wall_density{};     // /fluid/wall_density
     // The eos sampled, when extrapolated walls or Fourtakas's diffusion need it.
     EquationOfStateTable eos_table;
     ExtrapolatedWallPressure wall_pressure;  // set up for WallDensity::Extrapolated

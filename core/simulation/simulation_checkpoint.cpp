@@ -6,8 +6,8 @@
 // had not stopped (same binary, same threads).
 #include <cstring>
 
-#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "simulation/simulation.hpp"
 #include "swell/version.hpp"
 
@@ -150,7 +150,8 @@ void Simulation::restore_checkpoint(const CheckpointContents& c, const std::stri
         restore_clock(c.header, restoring);
         restore_counts(c.header, as, restoring);
         if (fluid_) {
-            restoring.plugin(*fluid_->kernel, fluid_->kernel_origin, c.header["fluid"].at("kernel"));
+            restoring.plugin(*fluid_->kernel, fluid_->kernel_origin,
+                             c.header["fluid"].at("kernel"));
             restoring.plugin(*fluid_->eos, fluid_->eos_origin, c.header["fluid"].at("eos"));
         }
         restore_bodies(c.header.at("bodies"), as, restoring);
@@ -170,9 +171,8 @@ void Simulation::check_checkpoint_fits(const Json& h, const CheckpointRestoring&
     if (h.at("dimension").get<int>() != particles_.dimension())
         throw r.refuse("it is " + h["dimension"].dump() + "D, the scene " +
                        std::to_string(particles_.dimension()) + "D");
-    if (fluid_ &&
-        (!h.contains("fluid") || h["fluid"]["spacing"].get<double>() != fluid_->spacing ||
-         h["fluid"]["smoothing_length"].get<double>() != fluid_->h))
+    if (fluid_ && (!h.contains("fluid") || h["fluid"]["spacing"].get<double>() != fluid_->spacing ||
+                   h["fluid"]["smoothing_length"].get<double>() != fluid_->h))
         throw r.refuse(
             "the fluid's spacing or smoothing length differs (the points' masses "
             "and lattice come from the checkpoint)");

@@ -11,10 +11,10 @@
 #include "fluid/fluid_fields.hpp"
 #include "fluid/fluid_rates.hpp"
 #include "fluid/leapfrog.hpp"
-#include "simulation/simulation.hpp"
 #include "plugin/finite_outputs.hpp"
 #include "rigid/rigid_coupling.hpp"
 #include "rigid/step_change.hpp"
+#include "simulation/simulation.hpp"
 #include "walls/wall_contact.hpp"
 
 namespace swell {

@@ -10,14 +10,14 @@
 #include <set>
 
 #include "errors.hpp"
+#include "json/input_json.hpp"
+#include "output/atomic_file.hpp"
+#include "output/progress.hpp"
+#include "output/run_log.hpp"
 #include "run/interruption.hpp"
 #include "run/run_folder.hpp"
 #include "run/runner.hpp"
 #include "run/threads.hpp"
-#include "output/atomic_file.hpp"
-#include "output/progress.hpp"
-#include "output/run_log.hpp"
-#include "json/input_json.hpp"
 #include "scene/plain_name.hpp"
 #include "sweep/member_processes.hpp"
 

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <set>
 
+#include "json/scene_source.hpp"
 #include "output/atomic_file.hpp"
 #include "scene/plain_name.hpp"
-#include "json/scene_source.hpp"
 
 namespace swell {
 

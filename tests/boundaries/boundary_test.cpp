@@ -9,10 +9,10 @@
 
 #include "errors.hpp"
 #include "fluid/fluid_fields.hpp"
-#include "simulation/simulation.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/scene_validator.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scene_files.hpp"
 
 namespace {

@@ -14,10 +14,10 @@
 #include <omp.h>
 #endif
 
-#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
-#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/checkpoint_file.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;

@@ -13,8 +13,8 @@
 #include "fluid/fluid_fields.hpp"
 #include "fluid/leapfrog.hpp"
 #include "run/runner.hpp"
-#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scratch_folder.hpp"
 #include "swell/particle_store.hpp"
 

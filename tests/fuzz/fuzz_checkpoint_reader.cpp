@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
+#include "simulation/checkpoint_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string bytes(reinterpret_cast<const char*>(data), size);

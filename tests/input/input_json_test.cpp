@@ -5,11 +5,11 @@
 #include <cstring>
 #include <string>
 
-#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
 #include "json/input_json.hpp"
 #include "json/json_locator.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "sweep/sweep_spec.hpp"
 
 namespace {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "errors.hpp"
-#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 #include "support/refusal.hpp"
 #include "support/scene_files.hpp"
 #include "sweep/sweep_spec.hpp"

@@ -12,10 +12,10 @@
 #include "geometry/lattice.hpp"
 #include "geometry/lattice_range.hpp"
 #include "geometry/tank.hpp"
-#include "simulation/simulation.hpp"
 #include "machine/memory_budget.hpp"
 #include "scene/point_estimate.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 #include "support/refusal.hpp"
 #include "support/scene_files.hpp"
 

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "simulation/checkpoint_file.hpp"
 #include "errors.hpp"
 #include "run/run_folder.hpp"
+#include "simulation/checkpoint_file.hpp"
 #include "support/scratch_folder.hpp"
 
 namespace fs = std::filesystem;

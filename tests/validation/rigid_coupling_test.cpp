@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
-#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scene_files.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "simulation/simulation.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 #include "support/scene_files.hpp"
 
 namespace {

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
-#include "simulation/simulation.hpp"
 #include "run/probes.hpp"
 #include "scene/scene_loader.hpp"
+#include "simulation/simulation.hpp"
 
 namespace {
 
