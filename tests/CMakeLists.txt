@@ -68,3 +68,10 @@ endif()
 # The core's rooms include only rooms below them (tests/layering_check.py).
 add_test(NAME design.includes_run_down_the_layers
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.py ${PROJECT_SOURCE_DIR})
+
+# Every shipped scene validates, and the guide's whole-scene blocks are the
+# files as shipped (tests/shipped_scenes_check.py).
+add_test(NAME docs.shipped_scenes_are_valid_and_shown_as_shipped
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes_check.py $<TARGET_FILE:swell> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.shipped_scenes_are_valid_and_shown_as_shipped PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "shipped scenes: ok")
