@@ -112,11 +112,19 @@ void VtkSeries::resume(std::vector<Entry> entries) {
     if (entries_.empty())
         return;  // the scene writes no frames
     write_collection();
+    remove_frames(folder_, entries_.size());
+}
+
+void VtkSeries::remove_frames(const std::filesystem::path& folder, std::size_t from) {
     // Frames are numbered from 0 without gaps, so the stale ones follow the last kept.
-    for (std::size_t k = entries_.size();; ++k) {
+    for (std::size_t k = from;; ++k) {
         std::error_code ec;
-        if (!std::filesystem::remove(folder_ / frame_name(k), ec))
+        if (!std::filesystem::remove(folder / frame_name(k), ec))
             break;
+    }
+    if (from == 0) {
+        std::error_code ec;
+        std::filesystem::remove(folder / "particles.pvd", ec);
     }
 }
 

@@ -29,6 +29,10 @@ class VtkSeries {
     // by the interrupted run after its checkpoint; the resumed run writes
     // them again, the same).
     void resume(std::vector<Entry> entries);
+    // Removes frames/frame_NNNNNN.vtu from number `from` on (and, from 0,
+    // particles.pvd): what an earlier run in the same folder left beyond
+    // what this one writes.
+    static void remove_frames(const std::filesystem::path& folder, std::size_t from = 0);
 
   private:
     void write_collection() const;

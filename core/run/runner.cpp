@@ -13,6 +13,7 @@
 #include "errors.hpp"
 #include "output/atomic_file.hpp"
 #include "output/run_log.hpp"
+#include "output/vtk_writer.hpp"
 #include "run/interruption.hpp"
 #include "run/run_folder.hpp"
 #include "run/run_outputs.hpp"
@@ -91,9 +92,11 @@ void prepare_folder(const fs::path& folder, const LoadedScene& scene, const RunO
     if (options.resume)  // the resolved scene is the one the run was loaded from
         return;
     // A new run into a folder that held another: the old summary and rolling
-    // checkpoints would say that this run finished, or be resumed in its place.
+    // checkpoints would say that this run finished, or be resumed in its place,
+    // and the old frames would outnumber the new ones in frames/.
     fs::remove(folder / run_folder::summary, ec);
     run_folder::remove_rolling_checkpoints(folder);
+    VtkSeries::remove_frames(folder);
     run_folder::remove_unfinished_writes(folder);
     // What the run used, before anything else can fail: a figure from this
     // folder can always be reproduced with `swell run scene.resolved.json`.

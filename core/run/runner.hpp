@@ -29,7 +29,7 @@ struct RunResult {
 };
 
 // Runs the scene to its end time, or until SIGINT or SIGTERM (see
-// loop/interruption.hpp): then it stops after the step in progress, writes a
+// run/interruption.hpp): then it stops after the step in progress, writes a
 // rolling checkpoint, closes the series and returns with `interrupted_by`
 // set; summary.json says "interrupted". Throws InputError before the first
 // step (bad scene or plugin, a folder that cannot be resumed) and RunError

@@ -37,7 +37,7 @@ PointEstimate estimate_points(const nlohmann::json& scene, int dimension);
 
 // Throws SceneError at /fluid/spacing, with the estimate and the machine's
 // memory, when the scene's points would take more than the budget
-// (scene/memory_budget.hpp).
+// (machine/memory_budget.hpp).
 void check_points_fit(const SceneSource& source, const nlohmann::json& scene, int dimension);
 
 }  // namespace swell

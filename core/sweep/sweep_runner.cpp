@@ -310,7 +310,7 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
 
     MemberProcesses children;
     std::map<std::size_t, std::string> crashed;
-    std::set<std::size_t> running;
+    std::set<std::size_t> running, resuming;
     SweepProgress progress(spec.members.size(), options.quiet);
     std::size_t next = 0;
     double finished_work = 0;
@@ -339,7 +339,11 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
                 std::to_string(threads), "--quiet"};
             if (options.strict)
                 arguments.push_back("--strict");
-            log.info("member '{}' ({}/{}): started", m.name, k + 1, spec.members.size());
+            // The member's own process resumes it when it has a rolling checkpoint.
+            if (!run_folder::rolling_checkpoints(folder / m.name).empty())
+                resuming.insert(k);
+            log.info("member '{}' ({}/{}): started{}", m.name, k + 1, spec.members.size(),
+                     resuming.count(k) ? ", resuming its run" : "");
             children.start(k, arguments, consoles / (m.name + ".txt"));
             running.insert(k);
             start[k] = -1;  // read once the member has written its first frame
@@ -361,7 +365,7 @@ SweepResult run_sweep_in_processes(const SweepSpec& spec, const SweepOptions& op
                 log.info("member '{}' stopped; it resumes from its checkpoint next time", m.name);
             } else if (s.status == "finished") {
                 log.info("member '{}' ({}/{}): finished", m.name, k + 1, spec.members.size());
-                ++result.ran;
+                ++(resuming.count(k) ? result.resumed : result.ran);
                 ++done;
             } else {
                 const std::string why = !s.error.empty()

@@ -1,4 +1,4 @@
-// `swell bench --skins` (loop/bench.hpp): how often a neighbour list kept
+// `swell bench --skins` (run/bench.hpp): how often a neighbour list kept
 // with a skin would be rebuilt. A fully periodic box of fluid moving as one
 // at 1 m/s, with no gravity, moves every point by the same v tau a step,
 // across the seam too; a skin s is outgrown once a point has moved more than

@@ -295,3 +295,10 @@ add_test(NAME cli.refused_scene_writes_nothing
           ${scenes} ${CMAKE_CURRENT_BINARY_DIR}/runs/refused)
 set_tests_properties(cli.refused_scene_writes_nothing PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "refused scenes write nothing: ok")
+
+# A new run into a folder that held a longer run leaves only its own frames.
+add_test(NAME cli.rerun_replaces_the_old_frames
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rerun_replaces_frames.sh $<TARGET_FILE:swell>
+          ${valid} ${CMAKE_CURRENT_BINARY_DIR}/runs/rerun_frames)
+set_tests_properties(cli.rerun_replaces_the_old_frames PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "a new run replaces the old frames: ok")

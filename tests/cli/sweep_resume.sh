@@ -60,6 +60,7 @@ grep -q '"status": "interrupted"' s/long/summary.json || fail "s/long/summary.js
 [ -e s/third ] && fail "the third member started after the signal"
 grep -q '"status": "interrupted"' s/sweep.json || fail "s/sweep.json does not list the interrupted member"
 before=$(stat -c %y s/short/summary.json s/short/series.csv)
+cp -a s s_jobs  # the same interrupted sweep, resumed below with --jobs 2
 
 # Without --quiet: the sweep's info lines (what it did with each member) are read here.
 "$swell" sweep sweep.json --out s 2>s2.err || { cat s2.err; fail "the resumed sweep failed"; }
@@ -70,6 +71,18 @@ grep -q "member 'third' (3/3): running" s2.err || { cat s2.err; fail "the third 
 for m in short long third; do
   for f in "${outputs[@]}"; do
     cmp "ref/$m/$f" "s/$m/$f" || fail "s/$m/$f differs from the uninterrupted sweep's"
+  done
+done
+
+grep -q "done: 1 ran, 1 resumed, 1 skipped, 0 failed" s2.err || { cat s2.err; fail "the resumed sweep's counts are wrong"; }
+
+# Resumed with the members in processes of their own: the same counts, the same files.
+"$swell" sweep sweep.json --out s_jobs --jobs 2 2>jobs.err || { cat jobs.err; fail "the sweep resumed with --jobs 2 failed"; }
+grep -q "member 'long' (2/3): started, resuming its run" jobs.err || { cat jobs.err; fail "--jobs 2 did not say that it resumes the long member"; }
+grep -q "done: 1 ran, 1 resumed, 1 skipped, 0 failed" jobs.err || { cat jobs.err; fail "--jobs 2 counted the resumed member as run"; }
+for m in short long third; do
+  for f in "${outputs[@]}"; do
+    cmp "ref/$m/$f" "s_jobs/$m/$f" || fail "s_jobs/$m/$f differs from the uninterrupted sweep's"
   done
 done
 

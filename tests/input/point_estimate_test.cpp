@@ -1,6 +1,6 @@
 // The points a scene places, counted before anything is allocated, and the
 // memory budget they are held to (scene/point_estimate.hpp,
-// scene/memory_budget.hpp).
+// machine/memory_budget.hpp).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -9,7 +9,7 @@
 //       return {
 //           swell::number("gamma").default_value(7.0).at_least(1.0)
 //               .describe("Tait exponent"),
-//           swell::number("c").unit("m/s").greater_than(0.0)
+//           swell::number("c").unit_of("m/s").greater_than(0.0)
 //               .describe("numerical speed of sound"),   // no default: required
 //       };
 //   }
