@@ -75,3 +75,8 @@ add_test(NAME docs.shipped_scenes_are_valid_and_shown_as_shipped
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes_check.py $<TARGET_FILE:swell> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.shipped_scenes_are_valid_and_shown_as_shipped PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "shipped scenes: ok")
+# Every relative link in the repository's Markdown resolves, inside it
+# (tests/docs_links_check.py).
+add_test(NAME docs.links_resolve
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_links_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.links_resolve PROPERTIES PASS_REGULAR_EXPRESSION "docs links: ok")

@@ -111,7 +111,7 @@ class Simulation {
     // The names of the phases this scene runs, in loop order.
     const std::vector<std::string>& phases() const { return phases_; }
 
-    // Time-step limits from the current state (docs/method.md, the time step):
+    // Time-step limits from the current state (docs/method.md, sections 2.2 and 2.3):
     // acoustic 0.5 h / (c + |u|max) (from the stability map) and force
     // 0.25 sqrt(h / |a|max).
     struct StepLimits {
