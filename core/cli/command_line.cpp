@@ -174,12 +174,14 @@ const std::vector<Command>& commands() {
         {"validate",
          "SCENE",
          false,
-         "SCENE [--set /pointer=value ...] [--print]",
+         "SCENE [--set /pointer=value ...] [--print] [--strict]",
          "check a scene without running it: everything a run checks before its\n"
          "first step; --print writes the resolved scene",
          "Warnings (things that may be meant, such as a wall reaching past a\n"
-         "face) go to stderr; the scene is valid when the exit code is 0.",
-         {"--set", "--print", "--help"}},
+         "face, or a time step over the stability limits) go to stderr; the\n"
+         "scene is valid when the exit code is 0. --strict refuses a time step\n"
+         "over the limits, as 'swell run --strict' does.",
+         {"--set", "--print", "--strict", "--help"}},
         {"plugins",
          "TYPE|CATEGORY",
          true,

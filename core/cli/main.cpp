@@ -157,6 +157,9 @@ int run(int argc, char** argv) {
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
         print_warnings(scene);
         swell::Simulation simulation(scene);
+        const swell::TimeStepCheck step = swell::check_time_step(simulation, a.strict);
+        if (step.warning)
+            std::fprintf(stderr, "swell: warning: %s\n", step.warning->c_str());
         if (a.print) {
             std::cout << scene.resolved.dump(2) << "\n";
         } else {

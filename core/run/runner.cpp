@@ -52,12 +52,7 @@ StartingPoint restore_starting_point(Simulation& simulation, const fs::path& fol
     return start;
 }
 
-// The time step against the stability limits: refused with --strict, else
-// a warning; within them, a note for the log.
-struct TimeStepCheck {
-    std::optional<std::string> warning;
-    std::string note;
-};
+}  // namespace
 
 TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
     TimeStepCheck check;
@@ -82,6 +77,8 @@ TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
     }
     return check;
 }
+
+namespace {
 
 // The run folder, made or cleaned, with the resolved scene in it.
 void prepare_folder(const fs::path& folder, const LoadedScene& scene, const RunOptions& options) {

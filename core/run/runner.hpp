@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "scene/scene_loader.hpp"
@@ -27,6 +28,17 @@ struct RunResult {
     int interrupted_by = 0;            // SIGINT or SIGTERM when the run stopped early, else 0
     std::filesystem::path checkpoint;  // then the rolling checkpoint it continues from
 };
+
+class Simulation;
+
+// The time step against the stability limits, as a run checks it before its
+// first step (and `swell validate` too): over them, refused with `strict`
+// (InputError), else a warning; within them, a note for the log.
+struct TimeStepCheck {
+    std::optional<std::string> warning;
+    std::string note;
+};
+TimeStepCheck check_time_step(const Simulation& simulation, bool strict);
 
 // Runs the scene to its end time, or until SIGINT or SIGTERM (see
 // run/interruption.hpp): then it stops after the step in progress, writes a

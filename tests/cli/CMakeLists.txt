@@ -302,3 +302,12 @@ add_test(NAME cli.rerun_replaces_the_old_frames
           ${valid} ${CMAKE_CURRENT_BINARY_DIR}/runs/rerun_frames)
 set_tests_properties(cli.rerun_replaces_the_old_frames PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=1" PASS_REGULAR_EXPRESSION "a new run replaces the old frames: ok")
+
+# validate checks the time step as a run does before its first step: over the
+# stability limits a warning (the scene is still valid), refused with --strict.
+swell_cli_test(validate_warns_of_a_time_step_over_the_limits 0
+               "^swell: warning: /time/step 0.005 s exceeds the stability limit 0.0005 s"
+               -- validate ${valid} --set /time/step=0.005)
+swell_cli_test(validate_strict_refuses_a_time_step_over_the_limits 2
+               "exceeds the stability limit 0.0005 s .*; refused because of --strict$"
+               -- validate ${valid} --set /time/step=0.005 --strict)
