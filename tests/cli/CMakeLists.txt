@@ -263,7 +263,7 @@ add_test(NAME cli.help.overview_points_to_commands COMMAND $<TARGET_FILE:swell> 
 set_tests_properties(cli.help.overview_points_to_commands PROPERTIES
   PASS_REGULAR_EXPRESSION "'swell COMMAND --help' \\(or 'swell help COMMAND'\\)")
 swell_cli_test(help.unknown_command 2 "unknown command 'rnu'; commands: .*; did you mean 'run'\\?" -- help rnu)
-swell_cli_test(option_of_another_command 2 "'swell validate' takes no option '--steps'; its options: --set, --print, --help$"
+swell_cli_test(option_of_another_command 2 "'swell validate' takes no option '--steps'; its options: --set, --print, --strict, --help$"
                -- validate ${valid} --steps 3)
 swell_cli_test(option_typo 2 "unknown option '--qiet' for 'swell run'; its options: .*; did you mean '--quiet'\\?$"
                -- run ${valid} --qiet)
