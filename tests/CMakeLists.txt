@@ -16,6 +16,7 @@ add_subdirectory(boundaries)
 add_subdirectory(walls)
 add_subdirectory(input)
 add_subdirectory(sweeps)
+add_subdirectory(probes)
 
 # The linearised surfer model (tools/linearised_surfer.py): mu = mu_actual must
 # give the poles -3, -4, -5 the gains were designed for. Debian's python3 has numpy.

@@ -14,6 +14,7 @@
 #include "plugin/plugin_registry.hpp"
 #include "run/bench.hpp"
 #include "run/interruption.hpp"
+#include "run/probes.hpp"
 #include "run/run_folder.hpp"
 #include "run/runner.hpp"
 #include "run/threads.hpp"
@@ -31,6 +32,8 @@ namespace {
 void print_warnings(const swell::LoadedScene& scene) {
     for (const auto& warning : scene.warnings)
         std::fprintf(stderr, "swell: warning: %s\n", warning.c_str());
+    for (const auto& note : scene.notes)
+        std::fprintf(stderr, "swell: note: %s\n", note.c_str());
 }
 
 int sweep(const swell::cli::Arguments& a) {
@@ -158,6 +161,7 @@ int run(int argc, char** argv) {
         print_warnings(scene);
         swell::Simulation simulation(scene);
         const swell::TimeStepCheck step = swell::check_time_step(simulation, a.strict);
+        swell::Probes::check(scene.resolved["probes"], simulation, scene.source);
         if (step.warning)
             std::fprintf(stderr, "swell: warning: %s\n", step.warning->c_str());
         if (a.print) {

@@ -1,5 +1,6 @@
 // Probes: time series of measured quantities (the surge front, the pressure at
-// points), written to probes.csv in the run folder.
+// points and on faces, the free surface's height), written to probes.csv in
+// the run folder.
 #pragma once
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "json/scene_source.hpp"
 #include "output/series_file.hpp"
 #include "simulation/simulation.hpp"
 
@@ -22,7 +24,9 @@ class Probes {
     // sampling continues after the simulation's current step (already sampled).
     Probes(const nlohmann::json& spec, const std::filesystem::path& file,
            const Simulation& simulation, const std::optional<SeriesLengths>& resume);
-    bool active() const { return front_axis_ >= 0 || !points_.empty() || !gauges_.empty(); }
+    bool active() const {
+        return front_axis_ >= 0 || !sensors_.empty() || !gauges_.empty() || !heights_.empty();
+    }
     // Samples when due (and always when force is set).
     void sample(const Simulation& simulation, bool force = false);
     // Adds the file's length to `lengths` (nothing when there is no file).
@@ -33,6 +37,41 @@ class Probes {
     // Shepard-normalised SPH interpolation of the fluid's pressure at `point`;
     // NaN when no fluid point is within the support.
     static double pressure_at(const Simulation& simulation, const Eigen::Vector3d& point);
+
+    // A pressure sensor on a face (a wall's or a body's): it sees only the
+    // fluid on the face's side, the points j with (x_j - point) . normal > 0,
+    // so that fluid around the face's edge or behind it does not reach it. It
+    // reads the Shepard-normalised interpolation over those points, and 0
+    // (the atmosphere's gauge pressure, as a dry transducer) while their
+    // kernel sum sum_j V_j W is below `min_kernel_sum`: a wet sensor on a face
+    // has about 0.5 (half its support is solid), a splash or a film less.
+    struct FaceSensor {
+        Eigen::Vector3d point = Eigen::Vector3d::Zero();
+        Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, into the fluid
+        double min_kernel_sum = 0;
+    };
+    static double pressure_on_face(const Simulation& simulation, const FaceSensor& sensor);
+
+    // A water-height gauge along a line (a wave gauge's wire): from `foot`
+    // along the axis `up`, the height above the foot of the highest point of
+    // the line where the fluid's kernel sum c = sum_j V_j W crosses 0.5 (the
+    // free surface, where half the support is filled). c moves continuously
+    // with the points, so the height does too, unlike a count of points; 0
+    // when c stays below 0.5 (dry), `length` when the line's top is under.
+    struct HeightGauge {
+        Eigen::Vector3d foot = Eigen::Vector3d::Zero();
+        int up = 1;
+        double length = 0;
+    };
+    static double water_height(const Simulation& simulation, const HeightGauge& gauge);
+
+    // Refuses, as bad input naming the probe's place in the scene, a face
+    // sensor or height gauge that cannot measure: a sensor whose side of the
+    // face is solid (wall or body points where its fluid should be), a gauge
+    // whose foot lies inside a wall. Run before anything is written (and by
+    // `swell validate`).
+    static void check(const nlohmann::json& spec, const Simulation& simulation,
+                      const SceneSource& source);
 
     // A wave gauge: the free surface's height over a box, taken from the
     // volume of fluid in it (sum of m/rho) rather than from the highest point,
@@ -47,8 +86,14 @@ class Probes {
     double every_ = 0, next_ = 0;
     long long last_step_ = -1;
     int front_axis_ = -1;
-    std::vector<Eigen::Vector3d> points_;
+    // A pressure probe: at a point, or on a face when it has a normal.
+    struct Sensor {
+        Eigen::Vector3d point = Eigen::Vector3d::Zero();
+        std::optional<FaceSensor> face;
+    };
+    std::vector<Sensor> sensors_;
     std::vector<SurfaceGauge> gauges_;
+    std::vector<HeightGauge> heights_;
     std::unique_ptr<SeriesFile> out_;  // absent when nothing is asked for
 };
 

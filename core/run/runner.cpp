@@ -15,6 +15,7 @@
 #include "output/run_log.hpp"
 #include "output/vtk_writer.hpp"
 #include "run/interruption.hpp"
+#include "run/probes.hpp"
 #include "run/run_folder.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_summary.hpp"
@@ -111,6 +112,8 @@ void log_start(spdlog::logger& log, const LoadedScene& scene, const Simulation& 
              options.resume ? "resuming" : "running", name, scene.source.file, folder.string());
     for (const auto& warning : scene.warnings)
         log.warn("{}", warning);
+    for (const auto& note : scene.notes)
+        log.info("{}", note);
     if (options.resume) {
         for (const auto& why : start.skipped_checkpoints)
             log.warn("skipped a rolling checkpoint: {}", why);
@@ -198,6 +201,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     Simulation simulation(scene);
     const StartingPoint start = restore_starting_point(simulation, result.folder, options);
     const TimeStepCheck step_check = check_time_step(simulation, options.strict);
+    Probes::check(scene.resolved["probes"], simulation, scene.source);
 
     prepare_folder(result.folder, scene, options);
     // A resumed run appends to the log of the run it continues; --quiet

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "geometry/lattice.hpp"
 #include "geometry/lattice_range.hpp"
 #include "geometry/tank.hpp"
 
@@ -48,15 +49,17 @@ class Placement {
         max_ = vector_of(scene["domain"]["max"]);
     }
 
-    std::vector<std::string> run() {
+    PlacementFindings run() {
         if (scene_.contains("fluid")) {
             const nlohmann::json& fluid = scene_["fluid"];
             spacing_ = fluid["spacing"].get<double>();
             reach_ = 2.0 * fluid["smoothing_ratio"].get<double>() * spacing_;
             for (std::size_t b = 0; b < fluid["blocks"].size(); ++b)
                 fluid_block(fluid["blocks"][b], "/fluid/blocks/" + std::to_string(b));
-            for (std::size_t w = 0; w < scene_["walls"].size(); ++w)
+            for (std::size_t w = 0; w < scene_["walls"].size(); ++w) {
+                lattice_cut(scene_["walls"][w], "/walls/" + std::to_string(w), "wall block");
                 walls(box(scene_["walls"][w]), {}, "/walls/" + std::to_string(w), "wall block");
+            }
             for (std::size_t t = 0; t < scene_["tanks"].size(); ++t)
                 tank(scene_["tanks"][t], "/tanks/" + std::to_string(t));
             for (std::size_t b = 0; b < scene_["bodies"].size(); ++b)
@@ -65,7 +68,24 @@ class Placement {
         const nlohmann::json& probes = scene_["probes"]["pressure"];
         for (std::size_t k = 0; k < probes.size(); ++k)
             probe(probes[k]["point"], "/probes/pressure/" + std::to_string(k) + "/point");
-        return warnings_;
+        const nlohmann::json& heights = scene_["probes"]["height"];
+        for (std::size_t k = 0; k < heights.size(); ++k) {
+            const std::string pointer = "/probes/height/" + std::to_string(k);
+            probe(heights[k]["foot"], pointer + "/foot");
+            const int up = heights[k]["up"].get<std::string>()[0] - 'x';
+            if (up >= dimension_)
+                source_.fail(pointer + "/up", "expected an axis of this " +
+                                                  std::to_string(dimension_) + "D scene, found '" +
+                                                  heights[k]["up"].get<std::string>() + "'");
+            const double top =
+                heights[k]["foot"][up].get<double>() + heights[k]["length"].get<double>();
+            if (top > max_[up])
+                source_.fail(pointer + "/length",
+                             "expected the gauge's line inside the domain (its top at most " +
+                                 scene_["domain"]["max"][up].dump() + " along " + "xyz"[up] +
+                                 "), found its top at " + nlohmann::json(top).dump());
+        }
+        return {warnings_, notes_};
     }
 
   private:
@@ -88,7 +108,33 @@ class Placement {
         return "";
     }
 
+    // Points fill whole cells of the lattice from a box's min: a side that is
+    // not a whole number of spacings loses its last part, and the face at max
+    // moves in (a tank 3.22 m long at 0.04 becomes 3.20 m). Said, with by how
+    // much, so that a scene meant to match an experiment's geometry can move
+    // its corners onto the lattice.
+    void lattice_cut(const nlohmann::json& b, const std::string& pointer, const char* what) {
+        const Eigen::Vector3d lo = vector_of(b["min"]), hi = vector_of(b["max"]);
+        std::string cuts;
+        for (int d = 0; d < dimension_; ++d) {
+            const double extent = hi[d] - lo[d];
+            const double filled = cells_along(extent, spacing_) * spacing_;
+            if (extent - filled <= 1e-6 * spacing_ || filled == 0)
+                continue;
+            cuts += std::string(cuts.empty() ? "" : "; ") + "along " + "xyz"[d] + " " +
+                    number(filled) + " of its " + number(extent) + " m (the face at " +
+                    number(hi[d]) + " lands at " + number(lo[d] + filled) + ", " +
+                    number(extent - filled) + " m in)";
+        }
+        if (!cuts.empty())
+            notes_.push_back(source_.describe(
+                pointer, std::string("the ") + what + "'s points fill whole spacings of " +
+                             number(spacing_) + " m from its min: " + cuts +
+                             "; a side that is a whole number of spacings keeps its face"));
+    }
+
     void fluid_block(const nlohmann::json& b, const std::string& pointer) {
+        lattice_cut(b, pointer, "block");
         const Ranges r = box(b);
         const Tally t = tally(r);
         if (t.points == 0)
@@ -135,6 +181,7 @@ class Placement {
     }
 
     void tank(const nlohmann::json& tank, const std::string& pointer) {
+        lattice_cut(tank, pointer, "tank");
         int layers = static_cast<int>(std::min(tank["layers"].get<double>(), 1e9));
         if (layers == 0)  // as Simulation does, for a support of 2h
             layers = static_cast<int>(std::ceil(reach_ / spacing_ - 1e-9));
@@ -146,7 +193,9 @@ class Placement {
     void body(const nlohmann::json& body, const std::string& pointer) {
         Tally all;
         std::string where;
-        for (const auto& b : body["boxes"]) {
+        for (std::size_t k = 0; k < body["boxes"].size(); ++k) {
+            const nlohmann::json& b = body["boxes"][k];
+            lattice_cut(b, pointer + "/boxes/" + std::to_string(k), "body box");
             const Ranges r = box(b);
             const Tally t = tally(r);
             all.points += t.points;
@@ -183,13 +232,13 @@ class Placement {
     int dimension_;
     Eigen::Vector3d min_, max_;
     double spacing_ = 0, reach_ = 0;
-    std::vector<std::string> warnings_;
+    std::vector<std::string> warnings_, notes_;
 };
 
 }  // namespace
 
-std::vector<std::string> check_placement(const SceneSource& source, const nlohmann::json& scene,
-                                         int dimension) {
+PlacementFindings check_placement(const SceneSource& source, const nlohmann::json& scene,
+                                  int dimension) {
     return Placement(source, scene, dimension).run();
 }
 

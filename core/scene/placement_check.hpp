@@ -14,7 +14,9 @@
 //  - a pressure probe outside the domain.
 // What may be meant is a warning naming the place: a fluid block reaching
 // past the domain of a scene with boundary conditions (a free boundary lets
-// its points out), and walls, tanks and bodies reaching past a face.
+// its points out), and walls, tanks and bodies reaching past a face. What is
+// as designed but worth knowing is a note: a box whose side is not a whole
+// number of spacings, whose points stop short of its face (by how much).
 #pragma once
 
 #include <string>
@@ -24,9 +26,14 @@
 
 namespace swell {
 
-// `scene` is resolved and consistent (no inverted box). Returns the
-// warnings, "FILE:LINE:COL: /pointer: ..." each.
-std::vector<std::string> check_placement(const SceneSource& source, const nlohmann::json& scene,
-                                         int dimension);
+// What the checks found that a run goes on with, "FILE:LINE:COL: /pointer:
+// ..." each.
+struct PlacementFindings {
+    std::vector<std::string> warnings, notes;
+};
+
+// `scene` is resolved and consistent (no inverted box).
+PlacementFindings check_placement(const SceneSource& source, const nlohmann::json& scene,
+                                  int dimension);
 
 }  // namespace swell

@@ -263,7 +263,9 @@ LoadedScene load_scene_text(const std::string& file, const std::string& text,
     // Before anything is allocated or written: a spacing a thousand times too
     // small, or a block outside the domain, is bad input like a typo.
     check_points_fit(scene.source, scene.resolved, scene.dimension);
-    scene.warnings = check_placement(scene.source, scene.resolved, scene.dimension);
+    PlacementFindings placement = check_placement(scene.source, scene.resolved, scene.dimension);
+    scene.warnings = std::move(placement.warnings);
+    scene.notes = std::move(placement.notes);
     return scene;
 }
 

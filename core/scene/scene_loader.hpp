@@ -28,6 +28,9 @@ struct LoadedScene {
     // What the loader found odd but possibly meant ("FILE:LINE:COL: /pointer:
     // ..."): a run logs them, `swell validate` prints them.
     std::vector<std::string> warnings;
+    // What is as designed but worth knowing (a box whose points stop short of
+    // its face): a run logs them as info, `swell validate` prints them.
+    std::vector<std::string> notes;
 };
 
 // Throws InputError (SceneError where a place in the scene is known).

@@ -124,11 +124,12 @@ std::vector<ParameterSpec> make_scene_members() {
                 vector("hydrostatic_surface")
                     .optional()
                     .unit_of("m")
-                    .describe("a point of the free surface: fluid and wall points start at the "
-                              "hydrostatic "
-                              "pressure rho0 g.(x - surface) where positive (density from the "
-                              "equation of "
-                              "state); absent = every point starts at rho0"),
+                    .describe("a point of the free surface: fluid points start at the "
+                              "hydrostatic pressure rho0 g.(x - surface) where positive "
+                              "(density from the equation of state), and so do the continuity "
+                              "walls the water touches (a fluid point within the kernel's "
+                              "support): a dry floor or an obstacle away from the water stays at "
+                              "rho0; absent = every point starts at rho0"),
             })
             .optional()
             .describe("the fluid; a scene without it has no fluid phases"),
@@ -276,33 +277,57 @@ std::vector<ParameterSpec> make_scene_members() {
                })
             .default_value(Json::object())
             .describe("what the run writes into its folder"),
-        object(
-            "probes",
-            {
-                number("every").default_value(0.0).at_least(0).unit_of("s").describe(
-                    "simulated time between samples; 0 = every step"),
-                choice("front", {"none", "x", "y", "z"})
-                    .default_value("none")
-                    .describe("record the surge front: the largest coordinate of a fluid point "
-                              "along this "
-                              "axis plus half a spacing"),
-                object_list("pressure", {vector("point").unit_of("m").describe("where to sample")})
-                    .default_value(Json::array())
-                    .describe("record the fluid's pressure at points (Shepard-normalised SPH "
-                              "interpolation over fluid points)"),
-                object_list("surface",
-                            {vector("min").unit_of("m").describe("a corner of the gauge's box"),
-                             vector("max").unit_of("m").describe("the opposite corner"),
-                             choice("up", {"x", "y", "z"})
-                                 .default_value("y")
-                                 .describe("the axis the surface height is measured along")})
-                    .default_value(Json::array())
-                    .describe("record the free-surface height over boxes (a wave gauge): the "
-                              "box's bottom plus the volume m/rho of the fluid points in it "
-                              "divided by its cross-section; a box reaching above the surface "
-                              "and across the flow's width gives a depth that one splash point "
-                              "cannot move"),
-            })
+        object("probes",
+               {
+                   number("every").default_value(0.0).at_least(0).unit_of("s").describe(
+                       "simulated time between samples; 0 = every step"),
+                   choice("front", {"none", "x", "y", "z"})
+                       .default_value("none")
+                       .describe("record the surge front: the largest coordinate of a fluid point "
+                                 "along this "
+                                 "axis plus half a spacing"),
+                   object_list(
+                       "pressure",
+                       {vector("point").unit_of("m").describe("where to sample"),
+                        vector("normal").optional().describe(
+                            "a sensor on a face: the face's normal, pointing into the fluid; only "
+                            "the fluid on that side is seen (around the face's edge or behind it "
+                            "is not), and the sensor reads 0 while it is dry"),
+                        number("min_kernel_sum")
+                            .default_value(0.25)
+                            .greater_than(0)
+                            .describe("a face sensor reads 0 (dry) while sum V_j W of the fluid on "
+                                      "its side is below this; a wet sensor on a face has about "
+                                      "0.5; read only with a normal")})
+                       .default_value(Json::array())
+                       .describe("record the fluid's pressure at points (Shepard-normalised SPH "
+                                 "interpolation over fluid points), or on faces with a normal"),
+                   object_list("surface",
+                               {vector("min").unit_of("m").describe("a corner of the gauge's box"),
+                                vector("max").unit_of("m").describe("the opposite corner"),
+                                choice("up", {"x", "y", "z"})
+                                    .default_value("y")
+                                    .describe("the axis the surface height is measured along")})
+                       .default_value(Json::array())
+                       .describe("record the free-surface height over boxes (a wave gauge): the "
+                                 "box's bottom plus the volume m/rho of the fluid points in it "
+                                 "divided by its cross-section; a box reaching above the surface "
+                                 "and across the flow's width gives a depth that one splash point "
+                                 "cannot move"),
+                   object_list("height",
+                               {vector("foot").unit_of("m").describe(
+                                    "the gauge's foot, on the floor: heights are measured from it"),
+                                choice("up", {"x", "y", "z"})
+                                    .default_value("y")
+                                    .describe("the axis the gauge's line runs along from its foot"),
+                                number("length").greater_than(0).unit_of("m").describe(
+                                    "the line's length; a height reads at most this")})
+                       .default_value(Json::array())
+                       .describe("record the water's height along lines (a wave gauge's wire): the "
+                                 "highest point of the line where the fluid's kernel sum "
+                                 "sum V_j W crosses 0.5, above the foot; it moves smoothly with "
+                                 "the points (a volume count moves in steps of one point)"),
+               })
             .default_value(Json::object())
             .describe("time series written to probes.csv (no file when nothing is asked for)"),
         object("checks",

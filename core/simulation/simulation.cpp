@@ -4,9 +4,11 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <unordered_map>
 
 #include "errors.hpp"
 #include "fluid/fluid_fields.hpp"
@@ -369,14 +371,66 @@ void Simulation::add_tank_points(const TankSettings& tank, const std::string& na
 // positive, so that a tank at rest starts at rest instead of falling into its
 // own compression wave. The density follows from inverting the equation of
 // state by bisection, which works for any monotone plugin.
+namespace {
+
+// Which wall points have a fluid point within `radius`: the walls the water
+// touches at the start. A hash of the fluid points in cells of the radius,
+// each wall point looking in the 3^n cells around its own.
+std::vector<bool> walls_near_fluid(const ParticleStore& particles, double radius) {
+    const int dimension = particles.dimension();
+    auto cell_of = [&](std::size_t i) {
+        std::array<long long, 3> c{0, 0, 0};
+        for (int d = 0; d < dimension; ++d)
+            c[d] = static_cast<long long>(
+                std::floor(particles.vector(field::position).c[d][i] / radius));
+        return c;
+    };
+    auto key = [](const std::array<long long, 3>& c) {
+        return (static_cast<unsigned long long>(c[0]) * 73856093ULL) ^
+               (static_cast<unsigned long long>(c[1]) * 19349663ULL) ^
+               (static_cast<unsigned long long>(c[2]) * 83492791ULL);
+    };
+    std::unordered_multimap<unsigned long long, std::size_t> fluid;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.kind()[i] == Kind::Fluid)
+            fluid.emplace(key(cell_of(i)), i);
+    std::vector<bool> near(particles.size(), false);
+    const int reach_z = dimension == 3 ? 1 : 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (particles.kind()[i] != Kind::Wall)
+            continue;
+        const auto c = cell_of(i);
+        const Eigen::Vector3d xi = particles.vector_at(field::position, i);
+        for (long long a = -1; a <= 1 && !near[i]; ++a)
+            for (long long b = -1; b <= 1 && !near[i]; ++b)
+                for (long long e = -reach_z; e <= reach_z && !near[i]; ++e) {
+                    const auto range = fluid.equal_range(key({c[0] + a, c[1] + b, c[2] + e}));
+                    for (auto it = range.first; it != range.second && !near[i]; ++it)
+                        near[i] =
+                            (particles.vector_at(field::position, it->second) - xi).squaredNorm() <
+                            radius * radius;
+                }
+    }
+    return near;
+}
+
+}  // namespace
+
+// Fluid points below the surface, and the continuity walls the water touches
+// (a wall point with a fluid point within the kernel's support), start at the
+// hydrostatic pressure; a dry floor, an obstacle the water has not reached
+// and the walls above the water stay at rest density.
 void Simulation::set_hydrostatic_density(const Eigen::Vector3d& surface,
                                          const SceneSource& source) {
     const CallSite site = CallSite::setup("hydrostatic start", &source);
     const double rho0 = fluid_->rest_density;
     double* rho = particles_.scalar(field::density);
     const Kind* kind = particles_.kind();
+    const std::vector<bool> wet = fluid_->walls_by_continuity()
+                                      ? walls_near_fluid(particles_, fluid_->table.radius())
+                                      : std::vector<bool>(particles_.size(), false);
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (kind[i] != Kind::Fluid && (kind[i] != Kind::Wall || !fluid_->walls_by_continuity()))
+        if (kind[i] != Kind::Fluid && (kind[i] != Kind::Wall || !wet[i]))
             continue;
         const double target =
             rho0 * gravity_.dot(particles_.vector_at(field::position, i) - surface);
