@@ -2,7 +2,10 @@
 // (scene, command line or a plugin the scene needs), 3 interrupted by SIGINT
 // or SIGTERM with a checkpoint written. See `swell --help`; the arguments
 // are parsed and described in command_line.cpp.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -195,7 +198,27 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
+// OpenMP's threads wait for the next parallel region by spinning (GCC's
+// libgomp spins for up to 300,000 iterations before it sleeps). On a machine
+// whose other cores are busy, a spinning thread takes a core from the one
+// that has work, and two threads ran 1.7 times slower than one (the surfing
+// scene's bench, one other process spinning; docs/performance.md, "Threads on
+// a shared machine"). With OMP_WAIT_POLICY=passive they sleep at once: never
+// slower than one thread there, and within 1-2% of spinning on an idle
+// machine. The runtime reads the variable when it is loaded, before main, so
+// swell starts itself again with it set, unless the user set it (active
+// restores spinning).
+void wait_passively_unless_told(char** argv) {
+    if (std::getenv("OMP_WAIT_POLICY") != nullptr)
+        return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0)
+        return;
+    execv("/proc/self/exe", argv);
+    // Not started again (no /proc): the run goes on with the runtime's default.
+}
+
 int main(int argc, char** argv) {
+    wait_passively_unless_told(argv);
     try {
         return run(argc, argv);
     } catch (const swell::InputError& e) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 #include "run/run_folder.hpp"
 #include "run/run_outputs.hpp"
 #include "run/run_summary.hpp"
+#include "run/threads.hpp"
 #include "simulation/simulation.hpp"
 #include "swell/version.hpp"
 
@@ -134,6 +136,9 @@ void log_start(spdlog::logger& log, const LoadedScene& scene, const Simulation& 
     for (const auto& ph : simulation.phases())
         phases += (phases.empty() ? "" : " -> ") + ph;
     log.info("phases per step: {}", phases.empty() ? std::string("(none)") : phases);
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    log.info("{} thread{} (OMP_WAIT_POLICY {})", thread_count(), thread_count() == 1 ? "" : "s",
+             policy ? policy : "unset");
     for (const auto& lib : scene.registry->loaded_libraries())
         log.info("plugin library {} {} ({})", lib.name, lib.version, lib.file.string());
     for (const auto& b : simulation.bodies()) {

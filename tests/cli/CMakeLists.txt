@@ -311,3 +311,11 @@ swell_cli_test(validate_warns_of_a_time_step_over_the_limits 0
 swell_cli_test(validate_strict_refuses_a_time_step_over_the_limits 2
                "exceeds the stability limit 0.0005 s .*; refused because of --strict$"
                -- validate ${valid} --set /time/step=0.005 --strict)
+
+# OpenMP's threads wait passively unless the user says otherwise: swell starts
+# itself again with OMP_WAIT_POLICY=passive (core/cli/main.cpp), and the log
+# says which policy ran.
+add_test(NAME cli.threads_wait_passively_unless_told
+  COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/runs/wait' && env -u OMP_WAIT_POLICY '$<TARGET_FILE:swell>' run '${valid}' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/default' --quiet && grep -q 'OMP_WAIT_POLICY passive' '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/default/log.txt' && OMP_WAIT_POLICY=active '$<TARGET_FILE:swell>' run '${valid}' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/active' --quiet && grep -q 'OMP_WAIT_POLICY active' '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/active/log.txt' && echo 'wait policy: ok'")
+set_tests_properties(cli.threads_wait_passively_unless_told PROPERTIES
+  ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "wait policy: ok")
