@@ -73,6 +73,40 @@ KernelSums kernel_sums(const Simulation& simulation, const Eigen::Vector3d& poin
     return sums;
 }
 
+// The volume-weighted kernel sum and pressure sum of the wall points of a
+// face's first layer: within the sensor's support, at most a spacing behind
+// the face.
+KernelSums first_layer_sums(const Simulation& simulation, const Probes::FaceSensor& sensor) {
+    const auto& particles = simulation.particles();
+    const auto& table = simulation.fluid()->table;
+    const double spacing = simulation.fluid()->spacing;
+    const ConstVectorColumns x = particles.vector(field::position);
+    const double* p = particles.scalar(field::pressure);
+    const double* rho = particles.scalar(field::density);
+    const double* m = particles.scalar(field::mass);
+    const int dimension = particles.dimension();
+    const double radius2 = table.radius() * table.radius();
+    KernelSums sums;
+    for (std::size_t j = 0; j < particles.size(); ++j) {
+        if (particles.kind()[j] != Kind::Wall)
+            continue;
+        double r2 = 0, side = 0;
+        for (int d = 0; d < dimension; ++d) {
+            const double dx = x.c[d][j] - sensor.point[d];
+            r2 += dx * dx;
+            side += dx * sensor.normal[d];
+        }
+        if (r2 >= radius2 || side >= 0 || side < -spacing)
+            continue;
+        double w, f;
+        table.evaluate(std::sqrt(r2), w, f);
+        const double v = w * m[j] / rho[j];
+        sums.kernel += v;
+        sums.pressure += v * p[j];
+    }
+    return sums;
+}
+
 // The nearest wall or rigid point's distance from `point`.
 double distance_to_solid(const Simulation& simulation, const Eigen::Vector3d& point) {
     const auto& particles = simulation.particles();
@@ -191,9 +225,15 @@ double Probes::pressure_at(const Simulation& simulation, const Eigen::Vector3d& 
 }
 
 double Probes::pressure_on_face(const Simulation& simulation, const FaceSensor& sensor) {
-    const KernelSums sums = kernel_sums(simulation, sensor.point, &sensor.normal);
-    return sums.kernel >= sensor.min_kernel_sum && sums.kernel > 0 ? sums.pressure / sums.kernel
-                                                                   : 0.0;
+    const KernelSums fluid = kernel_sums(simulation, sensor.point, &sensor.normal);
+    if (fluid.kernel <= 0)
+        return 0.0;  // dry
+    if (simulation.fluid()->wall_density != WallDensity::Rest) {
+        const KernelSums wall = first_layer_sums(simulation, sensor);
+        if (wall.kernel > 0)
+            return wall.pressure / wall.kernel;
+    }
+    return fluid.kernel >= sensor.min_kernel_sum ? fluid.pressure / fluid.kernel : 0.0;
 }
 
 double Probes::water_height(const Simulation& simulation, const HeightGauge& gauge) {

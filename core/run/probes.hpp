@@ -38,13 +38,21 @@ class Probes {
     // NaN when no fluid point is within the support.
     static double pressure_at(const Simulation& simulation, const Eigen::Vector3d& point);
 
-    // A pressure sensor on a face (a wall's or a body's): it sees only the
-    // fluid on the face's side, the points j with (x_j - point) . normal > 0,
-    // so that fluid around the face's edge or behind it does not reach it. It
-    // reads the Shepard-normalised interpolation over those points, and 0
-    // (the atmosphere's gauge pressure, as a dry transducer) while their
-    // kernel sum sum_j V_j W is below `min_kernel_sum`: a wet sensor on a face
-    // has about 0.5 (half its support is solid), a splash or a film less.
+    // A pressure sensor on a face (a wall's or a body's). On a wall whose
+    // points carry a pressure (/fluid/wall_density "continuity" or
+    // "extrapolated"), it reads the wall's own pressure: the
+    // Shepard-normalised interpolation over the wall points of the face's
+    // first layer (within a spacing behind it), which is what the wall pushes
+    // the fluid with. Walls by continuity hold the fluid about h off their
+    // face, so the fluid's own interpolation there has too little fluid in its
+    // support to be read (a gap of 1.65 spacings measured in SPHERIC Test 2 at
+    // h = sqrt(3) dx). Elsewhere (rest-density walls, a body's face) it reads
+    // the fluid's interpolation over the points on the face's side only,
+    // (x_j - point) . normal > 0, so that fluid around the face's edge or
+    // behind it does not reach it, and 0 while their kernel sum sum_j V_j W is
+    // below `min_kernel_sum` (a wet sensor on a face has about 0.5). Either
+    // way a sensor with no fluid on its side within the support reads 0, the
+    // atmosphere's gauge pressure, as a dry transducer.
     struct FaceSensor {
         Eigen::Vector3d point = Eigen::Vector3d::Zero();
         Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, into the fluid

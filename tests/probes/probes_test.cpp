@@ -127,3 +127,38 @@ TEST(Probes, RefusesAProbeThatCannotMeasure) {
     swell::Simulation s(scene);
     EXPECT_NO_THROW(Probes::check(scene.resolved["probes"], s, scene.source));
 }
+
+// Walls by continuity hold the fluid off their face (by about h); a sensor on
+// such a wall reads the wall's own pressure, which is what holds the fluid.
+// The hydrostatic tank as SPHERIC Test 2 runs (Wendland C2 at h = sqrt(3) dx,
+// Fourtakas diffusion, alpha = 0.01), after 0.3 s: the side walls' sensors
+// read what the water reads two smoothing lengths from the wall at the same
+// depth within 2.5% of the deepest pressure (measured on 2026-12-22: within
+// 0.3% between, 1.7% high 0.01 m over the floor, where the sensor's first
+// layer meets the floor's corner, 1.3% low 0.02 m under the surface, where
+// the wall points' support is cut by it), and the hydrostatic pressure within
+// 5% (the tank still settles from its start at 0.3 s). Without diffusion and with the cubic
+// spline at h = dx, the same walls' pressures scatter by 20% about the
+// hydrostatic line.
+TEST(FaceSensor, ReadsTheWallsOwnPressureOnWallsByContinuity) {
+    const double ratio = std::sqrt(3.0), h = ratio * spacing;
+    auto scene =
+        load("scenes/hydrostatic/hydrostatic_2d.json",
+             {"/time/end=0.3", "/time/step=0.0001", "/fluid/kernel={\"type\":\"wendland_c2\"}",
+              "/fluid/smoothing_ratio=1.7320508075688772", "/fluid/density_diffusion=fourtakas",
+              "/fluid/artificial_viscosity=0.01"});
+    swell::Simulation s(scene);
+    while (!s.finished())
+        s.step();
+    for (double y : {0.01, 0.06, 0.1, 0.14, 0.18}) {
+        const Probes::FaceSensor left{{0, y, 0}, {1, 0, 0}, 0.25};
+        const Probes::FaceSensor right{{0.5, y, 0}, {-1, 0, 0}, 0.25};
+        const double water_left = Probes::pressure_at(s, {2 * h, y, 0});
+        const double water_right = Probes::pressure_at(s, {0.5 - 2 * h, y, 0});
+        EXPECT_NEAR(Probes::pressure_on_face(s, left), water_left, 0.025 * rho0 * g * depth) << y;
+        EXPECT_NEAR(Probes::pressure_on_face(s, right), water_right, 0.025 * rho0 * g * depth) << y;
+        EXPECT_NEAR(Probes::pressure_on_face(s, left), rho0 * g * (depth - y),
+                    0.05 * rho0 * g * depth)
+            << y;
+    }
+}
