@@ -50,6 +50,13 @@ add_test(NAME tools.results_members_builds_the_csv
           ${CMAKE_CURRENT_BINARY_DIR}/tools/results_members)
 set_tests_properties(tools.results_members_builds_the_csv PROPERTIES
   PASS_REGULAR_EXPRESSION "results_members: ok")
+# SPHERIC Test 2's tool (tools/spheric_test2.py): its scenes are current, and
+# its errors, peaks and arrivals come back from made-up runs whose are known.
+add_test(NAME tools.spheric_test2_measures_known_runs
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/spheric_test2_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/spheric_test2)
+set_tests_properties(tools.spheric_test2_measures_known_runs PROPERTIES
+  PASS_REGULAR_EXPRESSION "spheric_test2: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of
