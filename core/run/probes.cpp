@@ -277,23 +277,32 @@ double Probes::water_height(const Simulation& simulation, const HeightGauge& gau
         }
         return c;
     };
-    // From the top down, in steps of a quarter spacing: the first sample
-    // under the surface, and the crossing between it and the one above.
+    // Up from the foot, in steps of a quarter spacing: the water standing on
+    // the floor is the first run of samples with c >= 0.5 that starts within
+    // a smoothing length of the foot, and its surface the crossing out of it.
+    // A drop or a sheet thrown over the gauge, with air under it, is not the
+    // water's height (a splash over H1 read 0.23 m at t = 0.6 s in SPHERIC
+    // Test 2, where the wires measured none).
     const double dz = 0.25 * fluid.spacing;
     const int samples = static_cast<int>(std::ceil(gauge.length / dz));
-    double above = colour(top);
-    if (above >= 0.5)
-        return gauge.length;
-    for (int k = samples - 1; k >= 0; --k) {
-        const double z = bottom + k * dz;
+    const int first_reach = static_cast<int>(std::ceil(fluid.h / dz));
+    bool wet = false;
+    double below = 0;
+    for (int k = 0; k <= samples; ++k) {
+        const double z = std::min(top, bottom + k * dz);
         const double c = colour(z);
-        if (c >= 0.5) {
-            const double z_above = std::min(top, z + dz);
-            return z + (z_above - z) * (c - 0.5) / (c - above) - bottom;
+        if (!wet) {
+            if (c >= 0.5)
+                wet = true;
+            else if (k >= first_reach)
+                return 0.0;  // nothing stands on the floor here
+        } else if (c < 0.5) {
+            const double z_below = z - dz;
+            return z_below + dz * (below - 0.5) / (below - c) - bottom;
         }
-        above = c;
+        below = c;
     }
-    return 0.0;
+    return wet ? gauge.length : 0.0;
 }
 
 void Probes::check(const nlohmann::json& spec, const Simulation& simulation,

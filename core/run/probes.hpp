@@ -61,11 +61,13 @@ class Probes {
     static double pressure_on_face(const Simulation& simulation, const FaceSensor& sensor);
 
     // A water-height gauge along a line (a wave gauge's wire): from `foot`
-    // along the axis `up`, the height above the foot of the highest point of
-    // the line where the fluid's kernel sum c = sum_j V_j W crosses 0.5 (the
-    // free surface, where half the support is filled). c moves continuously
-    // with the points, so the height does too, unlike a count of points; 0
-    // when c stays below 0.5 (dry), `length` when the line's top is under.
+    // along the axis `up`, the height above the foot where the fluid's kernel
+    // sum c = sum_j V_j W, going up from the foot, first falls below 0.5 (the
+    // free surface, where half the support is filled), the water having
+    // reached 0.5 within a smoothing length of the foot; a drop above the
+    // water, with air under it, does not count. c moves continuously with the
+    // points, so the height does too, unlike a count of points; 0 when no
+    // water stands on the floor there, `length` when the line's top is under.
     struct HeightGauge {
         Eigen::Vector3d foot = Eigen::Vector3d::Zero();
         int up = 1;

@@ -55,7 +55,7 @@ TEST(HeightGauge, ReadsTheLevelOfStillWater) {
 TEST(HeightGauge, MovesSmoothlyWithTheSurface) {
     auto scene = load("scenes/hydrostatic/hydrostatic_2d.json");
     swell::Simulation s(scene);
-    const Probes::HeightGauge gauge{{0.25, -0.04, 0}, 1, 0.35};
+    const Probes::HeightGauge gauge{{0.25, 0.1, 0}, 1, 0.2};  // its foot under water
     const double start = Probes::water_height(s, gauge);
     for (int k = 1; k <= 10; ++k) {
         shift_fluid_up(s, 0.1 * spacing);
@@ -97,6 +97,24 @@ TEST(FaceSensor, SeesOnlyTheFluidOnItsSide) {
     EXPECT_NEAR(both, rho0 * g * (depth - 0.1), 1.0);
     EXPECT_NEAR(both - above, rho0 * g * 0.5 * spacing, 0.3 * rho0 * g * 0.5 * spacing);
     EXPECT_NEAR(below - both, rho0 * g * 0.5 * spacing, 0.3 * rho0 * g * 0.5 * spacing);
+}
+
+// A drop above the water, with air under it, is not the water's height: a
+// blob of the tank's water moved over the gauge, 0.1 m above the surface,
+// leaves the reading at the level of the water around it (the blob taken from
+// a corner far from the gauge).
+TEST(HeightGauge, ReadsTheWaterNotADropAboveIt) {
+    auto scene = load("scenes/hydrostatic/hydrostatic_2d.json");
+    swell::Simulation s(scene);
+    auto& particles = s.particles();
+    auto x = particles.vector(swell::field::position);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.kind()[i] == swell::Kind::Fluid && x.c[0][i] > 0.45 && x.c[1][i] < 0.05) {
+            x.c[0][i] -= 0.2;  // from x in [0.45, 0.5] to [0.25, 0.3]
+            x.c[1][i] += 0.3;  // from y in [0, 0.05] to [0.3, 0.35]
+        }
+    const Probes::HeightGauge gauge{{0.275, 0, 0}, 1, 0.4};
+    EXPECT_NEAR(Probes::water_height(s, gauge), depth, 0.01 * spacing);
 }
 
 // Placed where it cannot measure, a probe is refused with its place: a face
