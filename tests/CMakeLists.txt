@@ -57,6 +57,13 @@ add_test(NAME tools.spheric_test2_measures_known_runs
           ${CMAKE_CURRENT_BINARY_DIR}/tools/spheric_test2)
 set_tests_properties(tools.spheric_test2_measures_known_runs PROPERTIES
   PASS_REGULAR_EXPRESSION "spheric_test2: ok")
+# The wave flume's tool (tools/wave_tank.py): its scenes are current, and
+# linear theory's own wave comes back with its height, period and speed.
+add_test(NAME tools.wave_tank_measures_known_waves
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/tools/wave_tank_test.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tools/wave_tank)
+set_tests_properties(tools.wave_tank_measures_known_waves PROPERTIES
+  PASS_REGULAR_EXPRESSION "wave_tank: ok")
 add_subdirectory(fuzz)
 
 # What the tests labelled `threaded` need, so that the ThreadSanitizer step of

@@ -1,6 +1,6 @@
 # The boundary plugins (inflow, free, wall_patch) and checkpoints.
 add_executable(boundary_tests boundary_test.cpp checkpoint_test.cpp resume_test.cpp
-  time_step_test.cpp bench_skins_test.cpp)
+  time_step_test.cpp bench_skins_test.cpp wavemaker_test.cpp)
 target_include_directories(boundary_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(boundary_tests PRIVATE SWELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   SWELL_TEST_PLUGIN_DIR="${SWELL_PLUGIN_OUTPUT_DIRECTORY}")
