@@ -71,7 +71,7 @@ def scene(dx):
             "released in a tank 3.22 x 1 x 1 m onto a box 0.161 x 0.403 x 0.161 m; gauges H1-H4, "
             "pressure sensors P1-P4 on the box's front face and P5-P8 on its top. Spacing %g m; "
             "Wendland C2 with h = sqrt(3) dx, Tait with c = 45 m/s, Fourtakas density diffusion, "
-            "artificial viscosity 0.01, extrapolated wall pressure, the CFL step. Written by "
+            "inviscid, extrapolated wall pressure, the CFL step. Written by "
             "tools/spheric_test2.py scene --dx %g; scenes/spheric_test2/README.md." % (dx, dx)),
         "dimension": 3,
         "domain": {"min": [-0.2, -0.2, -0.2], "max": [3.42, 1.2, 1.2]},
@@ -82,7 +82,7 @@ def scene(dx):
             "smoothing_ratio": math.sqrt(3),
             "kernel": {"type": "wendland_c2"},
             "eos": {"type": "tait", "c": 45, "gamma": 7},
-            "artificial_viscosity": 0.01,
+            "artificial_viscosity": 0,
             "density_diffusion": "fourtakas",
             "wall_density": "extrapolated",
             "blocks": [{"min": [GATE, 0, 0], "max": [TANK[0], TANK[1], water_top]}],
