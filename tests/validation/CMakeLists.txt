@@ -16,3 +16,11 @@ add_test(NAME validation.SphericTest2CoarseAgainstTheExperiment
 set_tests_properties(validation.SphericTest2CoarseAgainstTheExperiment PROPERTIES
   LABELS validation ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=2" TIMEOUT 1800
   PASS_REGULAR_EXPRESSION "spheric_test2 coarse: ok")
+# The wave flume at 0.02 m against linear theory (about 2 min on 2 idle
+# cores; the bounds and why: tests/validation/wave_tank_coarse.py).
+add_test(NAME validation.WaveTankCoarseAgainstLinearTheory
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/wave_tank_coarse.py $<TARGET_FILE:swell>
+          ${CMAKE_CURRENT_BINARY_DIR}/wave_tank)
+set_tests_properties(validation.WaveTankCoarseAgainstLinearTheory PROPERTIES
+  LABELS validation ENVIRONMENT "SWELL_PLUGIN_PATH=;OMP_NUM_THREADS=2" TIMEOUT 1800
+  PASS_REGULAR_EXPRESSION "wave_tank coarse: ok")
