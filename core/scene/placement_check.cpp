@@ -173,11 +173,34 @@ class Placement {
                                       ") of the domain, found all its " + count(t.points) +
                                       " points farther out (" + span(outer) +
                                       "): they could act on no point in it");
-        if (t.inside < t.points)
+        // Behind a face that carries a boundary condition (a paddle, an inflow)
+        // a wall is meant to reach on: the floor continues under the paddle's
+        // rows. Only points beyond the other faces are worth a word.
+        if (t.inside < t.points && beyond_plain_faces(outer, inner))
             warn(pointer, count(t.points - t.inside) + " of its " + count(t.points) +
                               " points lie outside the domain (" + span(outer) +
                               "); they act on the fluid only within the kernel's reach: fine "
                               "for a wall that reaches past a face on purpose");
+    }
+
+    bool beyond_plain_faces(const Ranges& outer, const std::optional<Ranges>& inner) const {
+        Eigen::Vector3d lo = min_, hi = max_;
+        for (const nlohmann::json& b : scene_["boundaries"]) {
+            if (!b.contains("face") || !b["face"].is_string())
+                continue;
+            const std::string face = b["face"].get<std::string>();
+            if (face.size() != 2 || face[0] < 'x' || face[0] > 'z')
+                continue;  // the boundary refuses it with its own message
+            const int axis = face[0] - 'x';
+            (face[1] == '-' ? lo : hi)[axis] = face[1] == '-' ? -HUGE_VAL : HUGE_VAL;
+        }
+        double points = lattice_points(outer),
+               inside = lattice_points_inside(outer, lo, hi, dimension_);
+        if (inner) {
+            points -= lattice_points(*inner);
+            inside -= lattice_points_inside(*inner, lo, hi, dimension_);
+        }
+        return inside < points;
     }
 
     void tank(const nlohmann::json& tank, const std::string& pointer) {

@@ -103,6 +103,19 @@ TEST(PlacementCheck, AWallReachingPastAFaceIsAWarningAndOneOutOfReachIsRefused) 
                          ":37:5: /walls/0: 40 of its 80 points lie outside the domain (along "
                          "y its points run from -0.03 to 0.03, the domain from 0 to 0.4)"));
     EXPECT_TRUE(contains(w[0], "fine for a wall that reaches past a face on purpose"));
+    // Behind a face that carries a boundary condition (the floor under a
+    // paddle's rows): meant, and no warning; behind another face, still one.
+    EXPECT_EQ(
+        warnings_of(small, {"/walls/0/min=[0,-0.04]",
+                            "/boundaries=[{\"type\":\"wall_patch\",\"face\":\"y-\",\"min\":[0.3,0],"
+                            "\"max\":[0.4,0]}]"}),
+        std::vector<std::string>{});
+    EXPECT_EQ(warnings_of(
+                  small, {"/walls/0/min=[0,-0.04]",
+                          "/boundaries=[{\"type\":\"wall_patch\",\"face\":\"y+\",\"min\":[0.3,0.4],"
+                          "\"max\":[0.4,0.4]}]"})
+                  .size(),
+              1u);
     // Just outside, within 2h: meant (a wall under a face). Far out: not.
     EXPECT_EQ(refusal_of(small, {"/walls/0/min=[0,-0.04]", "/walls/0/max=[0.4,0]"}), "");
     EXPECT_TRUE(contains(refusal_of(small, {"/walls/0/min=[0,-1]", "/walls/0/max=[0.4,-0.9]"}),
