@@ -86,8 +86,10 @@ Sensors and gauges (MeasureTool v5.0, fluid points only):
 
 The run folder (tools/spheric_test2.py compare reads it): probes.csv with
 swell's columns time, step, pressure_0..7 (P1-P8, Pa), height_0..3 (H1-H4,
-m), one row per output (1 ms); step is DualSPHysics's step count at that
-output where its Run.csv/RunPARTs file gives it, else empty. summary.json:
+m), one row per output (about every 1 ms: DualSPHysics saves at the first
+step past each output time); step is the steps since the start, summed from
+DualSPHysics's RunPARTs.csv; dualsphysics_kcorr.csv has P1-P8's kernel sums.
+summary.json:
 points (DualSPHysics's initial particles, fluid and boundary), steps,
 wall_seconds (DualSPHysics's "Simulation Runtime" from its Run.out, which
 leaves out GenCase and its own set-up), gencase_seconds (GenCase's wall time,

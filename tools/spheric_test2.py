@@ -3,6 +3,7 @@
 
     tools/spheric_test2.py scene --dx DX [--set KEY=VALUE ...] > SCENE.json
     tools/spheric_test2.py compare RUN [RUN ...] [--out DIR] [--labels A,B,...]
+    tools/spheric_test2.py chart DIR/table.csv --out PNG   # speed against accuracy
     tools/spheric_test2.py check          # the committed scenes are what `scene` writes
 
 `scene` writes the case at spacing DX (scenes/spheric_test2/ holds the ones
@@ -251,6 +252,38 @@ def plot(t_ref, ref, runs, out):
         print("wrote", os.path.join(out, file))
 
 
+def chart(table, out):
+    """Speed against accuracy: each run of a compare table, its wall time against its
+    mean height error and its P1 peak's ratio to the measured one."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    with open(table) as f:
+        rows = list(csv.DictReader(f))
+    experiment = next(r for r in rows if r["run"] == "experiment")
+    runs = [r for r in rows if r["run"] != "experiment" and r["wall time [s]"]]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    for r in runs:
+        t = float(r["wall time [s]"])
+        style = "s" if r["run"].lower().startswith("dualsphysics") else "o"
+        a.plot(t, float(r["H1-H4 mean abs error [m]"]), style, label=r["run"])
+        b.plot(t, float(r["P1 peak [kPa]"]) / float(experiment["P1 peak [kPa]"]), style,
+               label=r["run"])
+    for ax in (a, b):
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time to t = 6 s [s] (2 cores)")
+        ax.grid(alpha=0.3)
+    a.axhline(0.025, color="grey", ls="--", lw=0.8)
+    a.set_ylabel("H1-H4 mean abs error over [0, 6] s [m]")
+    b.axhline(1.3, color="grey", ls="--", lw=0.8)
+    b.axhline(1.0, color="black", lw=0.5)
+    b.set_ylabel("P1 peak (5 ms mean) / measured")
+    a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    print("wrote", out)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -261,12 +294,17 @@ def main():
     c.add_argument("--out", default="runs/spheric_test2_compare")
     c.add_argument("--labels")
     sub.add_parser("check")
+    h = sub.add_parser("chart")
+    h.add_argument("table")
+    h.add_argument("--out", required=True)
     a = parser.parse_args()
     if a.command == "scene":
         print(json.dumps(scene(a.dx), indent=2))
     elif a.command == "compare":
         labels = a.labels.split(",") if a.labels else [os.path.basename(r.rstrip("/")) for r in a.runs]
         compare(a.runs, a.out, labels)
+    elif a.command == "chart":
+        chart(a.table, a.out)
     else:
         stale = [name for dx, name in SCENES.items()
                  if json.load(open(os.path.join(CASE, name))) != scene(dx)]
