@@ -121,6 +121,12 @@ std::vector<ParameterSpec> make_scene_members() {
                               "2012: walls under a flow that slides along them, where "
                               "continuity walls run away) or 'rest' (always rho0, so p = 0, "
                               "the paper's literal walls, which leak)"),
+                boolean("wall_tension")
+                    .default_value(false)
+                    .describe("extrapolated walls only: let a wall point take the negative "
+                              "pressure the fluid beside it holds (Adami, Hu and Adams 2012 as "
+                              "written); false keeps wall pressures at or above 0, so that a "
+                              "wall never pulls (docs/decisions.md, 'Wall models')"),
                 vector("hydrostatic_surface")
                     .optional()
                     .unit_of("m")

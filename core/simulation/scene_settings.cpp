@@ -40,6 +40,7 @@ FluidSettings fluid_settings(const Json& f) {
     s.density_diffusion_delta = f["density_diffusion_delta"].get<double>();
     s.precision = f["precision"] == "single" ? Precision::Single : Precision::Double;
     s.no_penetration = f["no_penetration"].get<bool>();
+    s.wall_tension = f["wall_tension"].get<bool>();
     if (f.contains("hydrostatic_surface"))
         s.hydrostatic_surface = vector3(f["hydrostatic_surface"]);
     for (const Json& block : f["blocks"])

@@ -50,6 +50,7 @@ struct FluidSettings {
     double density_diffusion_delta = 0;
     Precision precision{};
     bool no_penetration = false;
+    bool wall_tension = false;
     std::optional<Eigen::Vector3d> hydrostatic_surface;
     std::vector<PointBox> blocks;
 };

@@ -72,7 +72,8 @@ Simulation::Simulation(LoadedScene& scene) : particles_(scene.dimension) {
         // Set up here, not in make_fluid_model: it points into the model's
         // eos table, which must already be where it stays.
         if (fluid_->wall_density == WallDensity::Extrapolated)
-            fluid_->wall_pressure = ExtrapolatedWallPressure(fluid_->eos_table);
+            fluid_->wall_pressure =
+                ExtrapolatedWallPressure(fluid_->eos_table, settings.fluid->wall_tension);
         place_points(scene, settings, context);
     }
     set_up_boundaries(scene, settings.boundaries, context);

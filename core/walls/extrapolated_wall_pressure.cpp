@@ -22,6 +22,7 @@ void ExtrapolatedWallPressure::apply(ParticleStore& particles, const NeighbourLi
     const EquationOfStateTable& eos = *eos_;
     const double p_rest = std::max(0.0, eos.lowest_pressure());  // an unwetted wall's: none below 0
     const double rho_rest = eos.density_for(p_rest);
+    const double lowest = tension_ ? eos.lowest_pressure() : p_rest;
 
     // A wall reads only fluid points, so the walls can be written as they go.
 #pragma omp parallel for schedule(dynamic, 64)
@@ -45,7 +46,7 @@ void ExtrapolatedWallPressure::apply(ParticleStore& particles, const NeighbourLi
             sum_rho_r_w += rho[j] * (gx * dx + gy * dy + gz * dz) * w;
         }
         const double pressure = sum_w > 0 ? (sum_pw + sum_rho_r_w) / sum_w : p_rest;
-        p[i] = std::max(pressure, p_rest);
+        p[i] = std::max(pressure, lowest);
         rho[i] = p[i] == p_rest ? rho_rest : eos.density_for(p[i]);
     }
 }

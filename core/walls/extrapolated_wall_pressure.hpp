@@ -17,8 +17,11 @@
 // feel only compression they took part in and drift under a sliding flow. This is what
 // SPHinXsys and PySPH use for walls.
 //
-// The pressure is kept at or above zero: a wall under tension would pull the
-// fluid at a free surface into itself (docs/decisions.md).
+// The pressure is kept at or above zero unless the scene allows tension
+// (/fluid/wall_tension): a wall under tension can pull the fluid at a free
+// surface into itself (the inviscid floating box, docs/decisions.md), but a
+// wall that cannot pull lets water that rebounds from an impact tear off it
+// (SPHERIC Test 2, docs/results/validation.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +36,8 @@ namespace swell {
 class ExtrapolatedWallPressure {
   public:
     ExtrapolatedWallPressure() = default;
-    explicit ExtrapolatedWallPressure(const EquationOfStateTable& eos) : eos_(&eos) {}
+    explicit ExtrapolatedWallPressure(const EquationOfStateTable& eos, bool tension = false)
+        : eos_(&eos), tension_(tension) {}
 
     // Sets "pressure" and "density" of every wall point from its fluid
     // neighbours; needs the walls' rows in the neighbour list.
@@ -42,6 +46,7 @@ class ExtrapolatedWallPressure {
 
   private:
     const EquationOfStateTable* eos_ = nullptr;  // the fluid model's, which outlives this
+    bool tension_ = false;
 };
 
 }  // namespace swell

@@ -222,6 +222,37 @@ TEST(ExtrapolatedWallPressure, FloorCarriesTheHydrostaticPressure) {
     EXPECT_EQ(checked, 30);  // x in (0.1, 0.4) at spacing 0.01
 }
 
+// Gravity turned upwards: the water pulls away from the floor, whose
+// extrapolated pressure p_f + rho_f g.(x_w - x_f) is then below 0. Kept at 0
+// by default (a wall that never pulls); with /fluid/wall_tension the floor
+// takes it, about -rho0 |g| (y_f - y_w) over its fluid neighbours.
+TEST(ExtrapolatedWallPressure, AFloorTakesTensionOnlyWhenTheSceneAllowsIt) {
+    for (const bool tension : {false, true}) {
+        auto scene = load("scenes/hydrostatic/hydrostatic_2d.json",
+                          {"/fluid/wall_density=\"extrapolated\"", "/gravity=[0,9.81]",
+                           "/fluid/wall_tension=" + std::string(tension ? "true" : "false")});
+        swell::Simulation s(scene);
+        s.step();
+        const auto& p = s.particles();
+        const double* pressure = p.scalar(swell::field::pressure);
+        int checked = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const V x = p.vector_at(swell::field::position, i);
+            if (p.kind()[i] != swell::Kind::Wall || x[0] < 0.1 || x[0] > 0.4 || x[1] > 0 ||
+                x[1] < -0.01)
+                continue;
+            if (tension) {
+                EXPECT_LT(pressure[i], -50.0) << "wall point at " << x.transpose();
+                EXPECT_GT(pressure[i], -300.0) << "wall point at " << x.transpose();
+            } else {
+                EXPECT_EQ(pressure[i], 0.0) << "wall point at " << x.transpose();
+            }
+            ++checked;
+        }
+        EXPECT_EQ(checked, 30);
+    }
+}
+
 // The 2D dam break's surge hits the far wall at 2.6 m/s: the paper's
 // rest-density walls let fluid into the tank's walls, the dynamic and the
 // extrapolated ones do not.
