@@ -21,7 +21,8 @@ README.
 (scenes/spheric_test2/data/), and writes, for each run: the mean absolute
 error of H1-H4 over [0, 6] s, the peaks of P1 and P3 (5 ms means) and their
 arrival times (the first time the pressure passes 1 kPa), the mean P1 over
-[1, 2] s, against the measured ones; a
+[1, 2] s (the water standing against the box) and over [0.4, 0.6] s (the
+impact), against the measured ones; a
 Markdown table (DIR/table.md), a CSV (DIR/table.csv) and plots of every gauge
 and sensor (DIR/heights.png, DIR/pressures.png), runs overlaid. The table
 also gives when the front passes H3, H2 and H1 (their height first over 2 cm).
@@ -181,6 +182,9 @@ def figures(t, s):
         f[name + "_peak"], f[name + "_peak_time"] = peak(t, s[name])
         f[name + "_arrival"] = arrival(t, s[name])
     f["P1_mean_1_2"] = mean_over(t, s["P1"], 1.0, 2.0)
+    # The impact's mean (its impulse over 0.2 s): what a peak of a few points'
+    # arrivals scatters around (docs/results/validation.md).
+    f["P1_mean_impact"] = mean_over(t, s["P1"], 0.4, 0.6)
     for name in ("H3", "H2", "H1"):  # where the front passes, nearest the gate first
         f[name + "_arrival"] = arrival(t, s[name], 0.02)
     return f
@@ -198,7 +202,7 @@ def compare(runs, out, labels):
     os.makedirs(out, exist_ok=True)
     heads = ["run", "points", "H1-H4 mean abs error [m]", "H1", "H2", "H3", "H4",
              "P1 peak [kPa]", "P1 arrival [s]", "P3 peak [kPa]", "P3 arrival [s]",
-             "mean P1 over [1, 2] s [kPa]", "H3 arrival [s]", "H2 arrival [s]", "H1 arrival [s]",
+             "mean P1 over [1, 2] s [kPa]", "mean P1 over [0.4, 0.6] s [kPa]", "H3 arrival [s]", "H2 arrival [s]", "H1 arrival [s]",
              "wall time [s]", "particle-steps/s"]
     lines = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
     rows = []
@@ -208,7 +212,7 @@ def compare(runs, out, labels):
         mean_h = sum(h) / 4 if e else None
         row = [label, s.get("points", ""), mean_h] + h + [
             f["P1_peak"] / 1000, f["P1_arrival"], f["P3_peak"] / 1000, f["P3_arrival"],
-            f["P1_mean_1_2"] / 1000, f["H3_arrival"], f["H2_arrival"], f["H1_arrival"],
+            f["P1_mean_1_2"] / 1000, f["P1_mean_impact"] / 1000, f["H3_arrival"], f["H2_arrival"], f["H1_arrival"],
             s.get("wall_seconds", ""), s.get("particle_steps_per_second", "")]
         rows.append(row)
         fmt = lambda v: ("%.3g" % v) if isinstance(v, float) else ("" if v is None else str(v))
