@@ -163,7 +163,8 @@ int run(int argc, char** argv) {
         swell::LoadedScene scene = swell::load_scene(a.scene, a.overrides);
         print_warnings(scene);
         swell::Simulation simulation(scene);
-        const swell::TimeStepCheck step = swell::check_time_step(simulation, a.strict);
+        const swell::TimeStepCheck step =
+            swell::check_time_step(simulation, a.strict, scene.source);
         swell::Probes::check(scene.resolved["probes"], simulation, scene.source);
         if (step.warning)
             std::fprintf(stderr, "swell: warning: %s\n", step.warning->c_str());

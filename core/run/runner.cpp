@@ -57,7 +57,8 @@ StartingPoint restore_starting_point(Simulation& simulation, const fs::path& fol
 
 }  // namespace
 
-TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
+TimeStepCheck check_time_step(const Simulation& simulation, bool strict,
+                              const SceneSource& source) {
     TimeStepCheck check;
     if (!simulation.fluid())
         return check;
@@ -69,11 +70,11 @@ TimeStepCheck check_time_step(const Simulation& simulation, bool strict) {
           << simulation.scene_time_step() << " s; the limits now: " << limits.text;
         check.note = m.str();
     } else if (simulation.time_step() > limit) {
-        m << "/time/step " << simulation.time_step() << " s exceeds the stability limit " << limit
-          << " s (" << limits.text << ")";
+        m << simulation.time_step() << " s exceeds the stability limit " << limit << " s ("
+          << limits.text << ")";
         if (strict)
-            throw InputError(m.str() + "; refused because of --strict");
-        check.warning = m.str();
+            source.fail("/time/step", m.str() + "; refused because of --strict");
+        check.warning = source.describe("/time/step", m.str());
     } else {
         m << "time step " << simulation.time_step() << " s within the limits: " << limits.text;
         check.note = m.str();
@@ -205,7 +206,7 @@ RunResult run_scene(LoadedScene& scene, const RunOptions& options) {
     // existing one as it was).
     Simulation simulation(scene);
     const StartingPoint start = restore_starting_point(simulation, result.folder, options);
-    const TimeStepCheck step_check = check_time_step(simulation, options.strict);
+    const TimeStepCheck step_check = check_time_step(simulation, options.strict, scene.source);
     Probes::check(scene.resolved["probes"], simulation, scene.source);
 
     prepare_folder(result.folder, scene, options);

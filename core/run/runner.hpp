@@ -33,12 +33,14 @@ class Simulation;
 
 // The time step against the stability limits, as a run checks it before its
 // first step (and `swell validate` too): over them, refused with `strict`
-// (InputError), else a warning; within them, a note for the log.
+// (SceneError at /time/step, with the file, line and column the scene gave
+// it, or the --set that did), else a warning saying the same; within them,
+// a note for the log.
 struct TimeStepCheck {
     std::optional<std::string> warning;
     std::string note;
 };
-TimeStepCheck check_time_step(const Simulation& simulation, bool strict);
+TimeStepCheck check_time_step(const Simulation& simulation, bool strict, const SceneSource& source);
 
 // Runs the scene to its end time, or until SIGINT or SIGTERM (see
 // run/interruption.hpp): then it stops after the step in progress, writes a

@@ -47,7 +47,7 @@ swell_cli_test(unknown_plugin_topic 2 "no plugin type or category 'nonesuch'" --
 swell_cli_test(plugin_topic_typo 2 "no plugin type or category 'tiat'; known: .*tait.*; did you mean 'tait'\\?" -- plugins tiat)
 
 # The stability guard: refused before the run with --strict; a blow-up without it.
-swell_cli_test(strict_refuses_large_step 2 "/time/step 0.005 s exceeds the stability limit .*refused because of --strict"
+swell_cli_test(strict_refuses_large_step 2 "--set /time/step: /time/step: 0.005 s exceeds the stability limit .*refused because of --strict"
                -- run ${valid} --set /time/step=0.005 --set /time/end=0.1 --strict --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/strict)
 swell_cli_test(blow_up_stops_with_cause 1 "run stopped at step [0-9]+, t = .* s: fluid point [0-9]+ at .*likely cause: the time step 0.003 s exceeds the stability limit"
                -- run ${valid} --set /time/step=0.003 --set /time/end=0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/runs/blow_up)
@@ -306,10 +306,10 @@ set_tests_properties(cli.rerun_replaces_the_old_frames PROPERTIES
 # validate checks the time step as a run does before its first step: over the
 # stability limits a warning (the scene is still valid), refused with --strict.
 swell_cli_test(validate_warns_of_a_time_step_over_the_limits 0
-               "^swell: warning: /time/step 0.005 s exceeds the stability limit 0.0005 s"
+               "^swell: warning: --set /time/step: /time/step: 0.005 s exceeds the stability limit 0.0005 s"
                -- validate ${valid} --set /time/step=0.005)
 swell_cli_test(validate_strict_refuses_a_time_step_over_the_limits 2
-               "exceeds the stability limit 0.0005 s .*; refused because of --strict$"
+               "exceeds the stability limit 0.0005 s .*; refused because of --strict \\(scene .*\\)$"
                -- validate ${valid} --set /time/step=0.005 --strict)
 
 # OpenMP's threads wait passively unless the user says otherwise: swell starts
