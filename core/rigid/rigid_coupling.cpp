@@ -22,7 +22,8 @@ Eigen::Vector3d lever_arm(const Eigen::Matrix3d& orientation, const ConstVectorC
 
 void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbours,
                          const KernelTable& kernel, const std::vector<double>& p_over_rho2,
-                         std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity) {
+                         std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity,
+                         double spacing) {
     const int dim = particles.dimension();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const ConstVectorColumns x = std::as_const(particles).vector(field::position);
@@ -32,7 +33,9 @@ void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbou
     const double* q = p_over_rho2.data();
     const Kind* kind = particles.kind();
     const MinimumImage image = neighbours.image();
-    const double h_n = std::pow(kernel.h(), dim);
+    // The point's own volume: the paper's h^n is it at h = dx, the paper's
+    // only smoothing length; at another h, h^n would scale the force by (h/dx)^n.
+    const double volume = std::pow(spacing, dim);
     double self_w, self_f;
     kernel.evaluate(0.0, self_w, self_f);
 
@@ -59,8 +62,8 @@ void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbou
             gy += s * dy;
             gz += s * dz;
         }
-        // V_i = m_i / sum_j m_j W_ij, so c_V = h^n / V_i = h^n sum_j m_j W_ij / m_i.
-        const double c_v = b.volume_correction ? h_n * number_density / m[i] : 1.0;
+        // V_i = m_i / sum_j m_j W_ij, so c_V = dx^n / V_i = dx^n sum_j m_j W_ij / m_i.
+        const double c_v = b.volume_correction ? volume * number_density / m[i] : 1.0;
         const bool literal = b.force_reading == ForceReading::Literal;
         const double g[3] = {gx, gy, gz};
         for (int d = 0; d < dim; ++d)

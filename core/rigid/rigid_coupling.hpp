@@ -31,10 +31,12 @@ namespace swell {
 
 // Sets each body's fluid_loads from its points (and "rigid_force" per point).
 // Reads the rows of rigid points in `neighbours`, and p/rho^2 of every point
-// as left by compute_accelerations.
+// as left by compute_accelerations. `spacing` is the lattice's: a point's
+// volume is spacing^n (docs/method.md, 5.2).
 void compute_fluid_loads(ParticleStore& particles, const NeighbourList& neighbours,
                          const KernelTable& kernel, const std::vector<double>& p_over_rho2,
-                         std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity);
+                         std::vector<RigidBody>& bodies, const Eigen::Vector3d& gravity,
+                         double spacing);
 
 // Rigid points' velocities at t + tau/2 for the continuity equation:
 // U(t + tau/2) + R(t) w^(t + tau/2) x (r_i(t) - X(t)), with r_i(t) - X(t) =

@@ -206,7 +206,7 @@ void Simulation::compute_body_loads() {
         return;
     PhaseTimer timer(clock_, "body loads");
     compute_fluid_loads(particles_, neighbours_, fluid_->table, pair_terms_.pressure_over_density2,
-                        bodies_, gravity_);
+                        bodies_, gravity_, fluid_->spacing);
     compute_wall_contact(particles_, domain_, bodies_, fluid_->spacing, dt_);
     for (auto& b : bodies_) {
         b.total_loads = b.fluid_loads;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fluid/fluid_fields.hpp"
@@ -35,13 +36,17 @@ Eigen::Vector3d total_momentum(const swell::Simulation& s) {
 // centre of mass rests at level - draft + height/2. Asserted within half a
 // point spacing (the scene's 0.02 m) for the mean over the last second of
 // three, with the heave amplitude of the last second below that of the first.
-class FloatingBox : public ::testing::TestWithParam<double> {};
+// The third case has h = 1.3 dx: the force's volume correction takes the
+// point's volume dx^n, not h^n (which would lift the box by 1.69 times its
+// weight's worth of buoyancy; docs/method.md, 5.2).
+class FloatingBox : public ::testing::TestWithParam<std::pair<double, double>> {};
 
 TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
-    const double ratio = GetParam(), rho0 = 1000, width = 0.2, height = 0.1, tank = 1.0,
-                 depth = 0.3;
+    const auto [ratio, smoothing_ratio] = GetParam();
+    const double rho0 = 1000, width = 0.2, height = 0.1, tank = 1.0, depth = 0.3;
     auto scene = load("scenes/floating_box/floating_box_2d.json",
-                      {"/bodies/0/density=" + std::to_string(ratio * rho0), "/output/vtk=false"});
+                      {"/bodies/0/density=" + std::to_string(ratio * rho0), "/output/vtk=false",
+                       "/fluid/smoothing_ratio=" + std::to_string(smoothing_ratio)});
     swell::Simulation simulation(scene);
     std::vector<std::pair<double, double>> heave;  // (t, y of the centre of mass)
     while (!simulation.finished()) {
@@ -66,16 +71,18 @@ TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
     }
     const double mean = late_sum / late_n;
     std::printf(
-        "density ratio %.1f: centre of mass %.4f m over the last second (Archimedes %.4f m, draft "
+        "density ratio %.1f, h/dx %.1f: centre of mass %.4f m over the last second (Archimedes %.4f m, draft "
         "%.4f found vs %.4f), heave amplitude %.4f m early, %.4f m late\n",
-        ratio, mean, expected, level - (mean - height / 2), draft, (early_max - early_min) / 2,
+        ratio, smoothing_ratio, mean, expected, level - (mean - height / 2), draft, (early_max - early_min) / 2,
         (late_max - late_min) / 2);
     EXPECT_NEAR(mean, expected, 0.5 * scene.resolved["fluid"]["spacing"].get<double>());
     EXPECT_LT(late_max - late_min, early_max - early_min);
     EXPECT_EQ(simulation.wall_crossings().total_crossed(), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(DensityRatios, FloatingBox, ::testing::Values(0.5, 0.3));
+INSTANTIATE_TEST_SUITE_P(DensityRatios, FloatingBox,
+                         ::testing::Values(std::pair{0.5, 1.0}, std::pair{0.3, 1.0},
+                                           std::pair{0.5, 1.3}));
 
 // With c_V = 1 the force on a rigid point from a fluid point is equal and
 // opposite to the fluid point's force from it, so fluid plus body momentum is
