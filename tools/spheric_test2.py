@@ -4,6 +4,7 @@
     tools/spheric_test2.py scene --dx DX [--set KEY=VALUE ...] > SCENE.json
     tools/spheric_test2.py compare RUN [RUN ...] [--out DIR] [--labels A,B,...]
     tools/spheric_test2.py chart DIR/table.csv --out PNG   # speed against accuracy
+    tools/spheric_test2.py join RUN_A RUN_B --out RUN   # a run continued with --from, as one
     tools/spheric_test2.py check          # the committed scenes are what `scene` writes
 
 `scene` writes the case at spacing DX (scenes/spheric_test2/ holds the ones
@@ -288,6 +289,33 @@ def chart(table, out):
     print("wrote", out)
 
 
+def join(first, second, out):
+    """One run folder from a run and its continuation (`swell run --from
+    FIRST/final.checkpoint`): probes.csv with the second's rows after the
+    first's last time, summary.json with the steps and wall seconds summed."""
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(first, "probes.csv")) as f:
+        rows = list(csv.reader(f))
+    last = float(rows[-1][0])
+    with open(os.path.join(second, "probes.csv")) as f:
+        more = list(csv.reader(f))
+    if more[0] != rows[0]:
+        raise SystemExit("join: the two runs' probes.csv have different columns")
+    rows += [r for r in more[1:] if float(r[0]) > last]
+    with open(os.path.join(out, "probes.csv"), "w", newline="") as f:
+        csv.writer(f).writerows(rows)
+    a, b = (json.load(open(os.path.join(r, "summary.json"))) for r in (first, second))
+    summary = dict(b)
+    summary["steps"] = a["steps"] + b["steps"]
+    summary["wall_seconds"] = a["wall_seconds"] + b["wall_seconds"]
+    summary["particle_steps_per_second"] = (
+        a["points"] * a["steps"] + b["points"] * b["steps"]) / summary["wall_seconds"]
+    summary["joined_from"] = [first, second]
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print("wrote", out, "to t =", rows[-1][0])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -298,6 +326,10 @@ def main():
     c.add_argument("--out", default="runs/spheric_test2_compare")
     c.add_argument("--labels")
     sub.add_parser("check")
+    j = sub.add_parser("join")
+    j.add_argument("first")
+    j.add_argument("second")
+    j.add_argument("--out", required=True)
     h = sub.add_parser("chart")
     h.add_argument("table")
     h.add_argument("--out", required=True)
@@ -307,6 +339,8 @@ def main():
     elif a.command == "compare":
         labels = a.labels.split(",") if a.labels else [os.path.basename(r.rstrip("/")) for r in a.runs]
         compare(a.runs, a.out, labels)
+    elif a.command == "join":
+        join(a.first, a.second, a.out)
     elif a.command == "chart":
         chart(a.table, a.out)
     else:

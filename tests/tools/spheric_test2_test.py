@@ -6,6 +6,8 @@
    error and the experiment's peaks, arrivals and mean; the same series 0.05 s
    later, 2 cm higher and 20% stronger gives those errors back: a mean height
    error near 0.02 m, arrivals 0.05 s later, peaks 1.2 times the measured.
+3. `join` of a run cut at t = 2 s and its continuation gives the whole run's
+   figures, and the steps and wall seconds of both.
 
     /usr/bin/python3 tests/tools/spheric_test2_test.py WORK
 """
@@ -20,7 +22,7 @@ sys.path.insert(0, str(REPO / "tools"))
 import spheric_test2 as s2  # noqa: E402
 
 
-def make_run(folder, delay=0.0, rise=0.0, gain=1.0):
+def make_run(folder, delay=0.0, rise=0.0, gain=1.0, start=-1.0, end=6.5):
     folder.mkdir(parents=True, exist_ok=True)
     t, ref = s2.measured()
     names = ["time", "step"] + ["pressure_%d" % k for k in range(8)] + \
@@ -29,12 +31,14 @@ def make_run(folder, delay=0.0, rise=0.0, gain=1.0):
         w = csv.writer(f)
         w.writerow(names)
         for i, x in enumerate(t):
-            if x + delay > 6.5:
+            if x + delay > end:
                 break
+            if x + delay < start:
+                continue
             row = [x + delay, i] + [gain * ref["P%d" % (k + 1)][i] for k in range(8)]
             row += [ref["H%d" % (k + 1)][i] + rise for k in range(4)]
             w.writerow(row)
-    (folder / "summary.json").write_text(json.dumps({"points": 1, "wall_seconds": 1.0,
+    (folder / "summary.json").write_text(json.dumps({"points": 1, "wall_seconds": 1.0, "steps": 10,
                                                      "particle_steps_per_second": 1.0}))
 
 
@@ -68,6 +72,20 @@ def main():
     # The experiment's figures themselves, as the issue quotes them.
     assert abs(float(experiment["P1 peak [kPa]"]) - 10.6) < 0.1, experiment["P1 peak [kPa]"]
     assert abs(float(experiment["P1 arrival [s]"]) - 0.394) < 0.002
+    # A run to t = 2 and its continuation from there (its first row repeats t = 2).
+    make_run(work / "to2", end=2.0)
+    make_run(work / "from2", start=2.0)
+    subprocess.run([sys.executable, str(REPO / "tools/spheric_test2.py"), "join",
+                    str(work / "to2"), str(work / "from2"), "--out", str(work / "joined")],
+                   check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([sys.executable, str(REPO / "tools/spheric_test2.py"), "compare",
+                    str(work / "same"), str(work / "joined"), "--out", str(work / "compare2"),
+                    "--labels", "same,joined"], check=True, stdout=subprocess.DEVNULL)
+    same, joined = (figures_of(work / "compare2" / "table.csv", k) for k in ("same", "joined"))
+    for key in same:
+        if key not in ("run", "wall time [s]", "particle-steps/s"):
+            assert same[key] == joined[key], (key, same[key], joined[key])
+    assert float(joined["wall time [s]"]) == 2.0, joined["wall time [s]"]
     print("spheric_test2: ok")
 
 
