@@ -225,6 +225,7 @@ class Placement {
             all.inside += t.inside;
             if (where.empty() && t.inside < t.points)
                 where = span(r);
+            overlap_with_fluid(b, pointer + "/boxes/" + std::to_string(k));
         }
         if (all.points == 0)
             return;
@@ -234,6 +235,35 @@ class Placement {
         if (all.inside < all.points)
             warn(pointer, count(all.points - all.inside) + " of its " + count(all.points) +
                               " points lie outside the domain (" + where + ")");
+    }
+
+    // The fluid is not cut out around a body: a block that overlaps a body's
+    // box puts fluid points among the body's, each within a spacing of one,
+    // and the first step throws them apart.
+    void overlap_with_fluid(const nlohmann::json& body_box, const std::string& pointer) {
+        const Eigen::Vector3d b_lo = vector_of(body_box["min"]), b_hi = vector_of(body_box["max"]);
+        const nlohmann::json& blocks = scene_["fluid"]["blocks"];
+        for (std::size_t f = 0; f < blocks.size(); ++f) {
+            const Eigen::Vector3d lo = b_lo.cwiseMax(vector_of(blocks[f]["min"]));
+            const Eigen::Vector3d hi = b_hi.cwiseMin(vector_of(blocks[f]["max"]));
+            bool apart = false;
+            for (int d = 0; d < dimension_; ++d)
+                apart = apart || hi[d] - lo[d] <= 1e-9 * spacing_;
+            if (apart)
+                continue;
+            const double inside = lattice_points_inside(box(blocks[f]), lo, hi, dimension_);
+            if (inside == 0)
+                continue;
+            std::string where;
+            for (int d = 0; d < dimension_; ++d)
+                where += std::string(d ? ", " : "") + "xyz"[d] + " from " + number(lo[d]) + " to " +
+                         number(hi[d]);
+            warn(pointer, "overlaps /fluid/blocks/" + std::to_string(f) + " (" + where +
+                              "): " + count(inside) +
+                              " of its fluid points lie inside the body, among the body's own "
+                              "points (the fluid is not cut out around a body); move the box or "
+                              "the block so that they only touch");
+        }
     }
 
     void probe(const nlohmann::json& point, const std::string& pointer) {

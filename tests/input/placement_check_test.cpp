@@ -123,6 +123,26 @@ TEST(PlacementCheck, AWallReachingPastAFaceIsAWarningAndOneOutOfReachIsRefused) 
                          "the domain, found all its 100 points farther out"));
 }
 
+// A body's box over a fluid block: fluid points among the body's, warned
+// with how many and where; a body that only touches the block, no warning.
+TEST(PlacementCheck, ABodyOverlappingTheFluidIsAWarning) {
+    const std::string body =
+        "/bodies=[{\"boxes\":[{\"min\":[0.1,MIN],\"max\":[0.16,MAX]}],"
+        "\"density\":500}]";
+    auto at = [&](const std::string& min, const std::string& max) {
+        std::string s = body;
+        s.replace(s.find("MIN"), 3, min);
+        s.replace(s.find("MAX"), 3, max);
+        return s;
+    };
+    const auto w = warnings_of(small, {at("0.16", "0.24")});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_TRUE(contains(w[0],
+                         "/bodies/0/boxes/0: overlaps /fluid/blocks/0 (x from 0.1 to 0.16, "
+                         "y from 0.16 to 0.2): 6 of its fluid points lie inside the body"));
+    EXPECT_EQ(warnings_of(small, {at("0.2", "0.26")}), std::vector<std::string>{});
+}
+
 TEST(PlacementCheck, TanksAreCheckedByTheirWalls) {
     EXPECT_TRUE(
         contains(refusal_of(small, {"/tanks=[{\"min\":[2,2],\"max\":[3,3]}]"}),
