@@ -128,6 +128,10 @@ void CellList::build(const ParticleStore& particles, const Domain& domain, doubl
             sorted_position_[d][static_cast<std::size_t>(k)] = wrapped_[d][i];
         sorted_is_wall_[static_cast<std::size_t>(k)] = kind[i] == Kind::Wall ? 1u : 0u;
     }
+    walls_before_.resize(n + 1);
+    walls_before_[0] = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        walls_before_[k + 1] = walls_before_[k] + sorted_is_wall_[k];
 }
 
 // The store has just been put into cell_order(): point k of the new order is
@@ -347,6 +351,16 @@ std::size_t CellList::write_neighbours(std::size_t i, std::vector<std::uint32_t>
                                        std::size_t used, bool without_walls) const {
     Run runs[27];
     const int count = runs_around(i, runs);
+    if (without_walls) {
+        // Most of a 3D tank's wall points are dry at any time: their row,
+        // walls left out, is empty, and its distance tests can be skipped.
+        std::uint32_t others = 0;
+        for (int r = 0; r < count; ++r)
+            others += (runs[r].end - runs[r].begin) -
+                      (walls_before_[runs[r].end] - walls_before_[runs[r].begin]);
+        if (others == 0)
+            return used;
+    }
     if (dimension_ == 3)
         return without_walls ? write_from_runs<3, true>(i, runs, count, storage, used)
                              : write_from_runs<3, false>(i, runs, count, storage, used);

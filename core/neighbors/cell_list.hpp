@@ -147,6 +147,11 @@ class CellList {
     // In cell order, 1 for a wall point and 0 for any other (32 bits: one
     // AVX-512 load and compare per 8 candidates, as their indices).
     std::vector<std::uint32_t> sorted_is_wall_;
+    // walls_before_[k]: the wall points among the first k of the cell order,
+    // so that a run's walls are counted in two reads: a wall point with
+    // nothing but walls around it (a dry floor, the lid) gets its empty row
+    // without a distance test.
+    std::vector<std::uint32_t> walls_before_;
 };
 
 }  // namespace swell
