@@ -71,10 +71,11 @@ TEST_P(FloatingBox, SettlesAtTheArchimedesDraft) {
     }
     const double mean = late_sum / late_n;
     std::printf(
-        "density ratio %.1f, h/dx %.1f: centre of mass %.4f m over the last second (Archimedes %.4f m, draft "
+        "density ratio %.1f, h/dx %.1f: centre of mass %.4f m over the last second (Archimedes "
+        "%.4f m, draft "
         "%.4f found vs %.4f), heave amplitude %.4f m early, %.4f m late\n",
-        ratio, smoothing_ratio, mean, expected, level - (mean - height / 2), draft, (early_max - early_min) / 2,
-        (late_max - late_min) / 2);
+        ratio, smoothing_ratio, mean, expected, level - (mean - height / 2), draft,
+        (early_max - early_min) / 2, (late_max - late_min) / 2);
     EXPECT_NEAR(mean, expected, 0.5 * scene.resolved["fluid"]["spacing"].get<double>());
     EXPECT_LT(late_max - late_min, early_max - early_min);
     EXPECT_EQ(simulation.wall_crossings().total_crossed(), 0);
