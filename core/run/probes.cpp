@@ -36,13 +36,15 @@ Probes::HeightGauge height_gauge(const nlohmann::json& g, int dimension) {
     return gauge;
 }
 
-// The volume-weighted kernel sum and pressure sum of the fluid points within
-// the support of `point` (on the side of `normal`, when given).
+// The volume-weighted kernel sum and pressure sum of the points of `kind`
+// within the support of `point`; with a normal, only those whose distance
+// along it lies in (side_from, side_to].
 struct KernelSums {
     double kernel = 0, pressure = 0;
 };
 KernelSums kernel_sums(const Simulation& simulation, const Eigen::Vector3d& point,
-                       const Eigen::Vector3d* normal) {
+                       const Eigen::Vector3d* normal, Kind kind = Kind::Fluid, double side_from = 0,
+                       double side_to = HUGE_VAL) {
     const auto& particles = simulation.particles();
     const auto& table = simulation.fluid()->table;
     const ConstVectorColumns x = particles.vector(field::position);
@@ -53,7 +55,7 @@ KernelSums kernel_sums(const Simulation& simulation, const Eigen::Vector3d& poin
     const double radius2 = table.radius() * table.radius();
     KernelSums sums;
     for (std::size_t j = 0; j < particles.size(); ++j) {
-        if (particles.kind()[j] != Kind::Fluid)
+        if (particles.kind()[j] != kind)
             continue;
         double r2 = 0, side = 0;
         for (int d = 0; d < dimension; ++d) {
@@ -62,7 +64,7 @@ KernelSums kernel_sums(const Simulation& simulation, const Eigen::Vector3d& poin
             if (normal)
                 side += dx * (*normal)[d];
         }
-        if (r2 >= radius2 || (normal && side <= 0))
+        if (r2 >= radius2 || (normal && (side <= side_from || side > side_to)))
             continue;
         double w, f;
         table.evaluate(std::sqrt(r2), w, f);
@@ -73,38 +75,12 @@ KernelSums kernel_sums(const Simulation& simulation, const Eigen::Vector3d& poin
     return sums;
 }
 
-// The volume-weighted kernel sum and pressure sum of the wall points of a
-// face's first layer: within the sensor's support, at most a spacing behind
-// the face.
+// The same over the wall points of a face's first layer: within the
+// sensor's support, at most a spacing behind the face.
 KernelSums first_layer_sums(const Simulation& simulation, const Probes::FaceSensor& sensor) {
-    const auto& particles = simulation.particles();
-    const auto& table = simulation.fluid()->table;
-    const double spacing = simulation.fluid()->spacing;
-    const ConstVectorColumns x = particles.vector(field::position);
-    const double* p = particles.scalar(field::pressure);
-    const double* rho = particles.scalar(field::density);
-    const double* m = particles.scalar(field::mass);
-    const int dimension = particles.dimension();
-    const double radius2 = table.radius() * table.radius();
-    KernelSums sums;
-    for (std::size_t j = 0; j < particles.size(); ++j) {
-        if (particles.kind()[j] != Kind::Wall)
-            continue;
-        double r2 = 0, side = 0;
-        for (int d = 0; d < dimension; ++d) {
-            const double dx = x.c[d][j] - sensor.point[d];
-            r2 += dx * dx;
-            side += dx * sensor.normal[d];
-        }
-        if (r2 >= radius2 || side >= 0 || side < -spacing)
-            continue;
-        double w, f;
-        table.evaluate(std::sqrt(r2), w, f);
-        const double v = w * m[j] / rho[j];
-        sums.kernel += v;
-        sums.pressure += v * p[j];
-    }
-    return sums;
+    const Eigen::Vector3d behind = -sensor.normal;
+    return kernel_sums(simulation, sensor.point, &behind, Kind::Wall, 0.0,
+                       simulation.fluid()->spacing);
 }
 
 // The nearest wall or rigid point's distance from `point`.
