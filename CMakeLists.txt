@@ -17,6 +17,7 @@ option(SWELL_NATIVE "Compile the core's hot loops for this machine's CPU (-march
 set(SWELL_HOT_LOOP_FLAGS "" CACHE STRING "More compiler options for the hot-loop files, with SWELL_NATIVE (for measuring code generation choices)")
 option(SWELL_VALIDATION_TESTS "Build the validation tests (physics at full scale; the sanitizer builds skip them)" ON)
 option(SWELL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks when the library is there" ON)
+option(SWELL_MPI "Run one simulation over MPI ranks when MPI is installed (docs/parallel.md)" ON)
 option(SWELL_TSAN "Build with ThreadSanitizer for the threaded tests (clang and its libomp; ctest -L threaded)" OFF)
 
 include(GNUInstallDirs)
@@ -24,6 +25,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
+# MPI where present (Debian: libopenmpi-dev, tools/bootstrap.sh --mpi); a
+# build without it runs one rank, as before. Only the core links it: plugins
+# never see MPI.
+if(SWELL_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C interface from C++; not the removed C++ bindings
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "swell: MPI ${MPI_CXX_VERSION} found; runs may span ranks")
+else()
+  message(STATUS "swell: no MPI (tools/bootstrap.sh --mpi installs it); one rank per run")
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -5,6 +5,9 @@ add_library(swell_core SHARED
   # The rooms from the bottom up: a room includes only rooms above it in this
   # list (tests/layering_check.py keeps it so).
   machine/memory_budget.cpp
+  parallel/ranks.cpp
+  parallel/coordinate_bisection.cpp
+  parallel/halo_plan.cpp
   json/json_locator.cpp
   json/input_json.cpp
   json/scene_source.cpp
@@ -78,6 +81,12 @@ target_link_libraries(swell_core
   PRIVATE spdlog::spdlog ${CMAKE_DL_LIBS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(swell_core PRIVATE OpenMP::OpenMP_CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(swell_core PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS SWELL_WITH_MPI=1)
+else()
+  set_source_files_properties(parallel/ranks.cpp PROPERTIES COMPILE_DEFINITIONS SWELL_WITH_MPI=0)
 endif()
 # No errno from sqrt and friends (nothing reads it): sqrt becomes one
 # instruction the pair loops can vectorise, not a call guarded by a branch.

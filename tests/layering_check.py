@@ -20,6 +20,7 @@ import sys
 # Bottom first.
 ROOMS = [
     "machine",     # what this machine has (its memory)
+    "parallel",    # the ranks of one simulation, space split among them, halos
     "json",        # JSON input with places for messages
     "sdk",         # what plugins see: the particle store, parameters, interfaces
     "output",      # files written whole, CSV series, VTK, the log, progress

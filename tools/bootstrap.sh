@@ -5,7 +5,10 @@
 #
 #   tools/bootstrap.sh            building swell and running scenes
 #   tools/bootstrap.sh --plots    and the plotting tools (matplotlib, numpy)
-#   tools/bootstrap.sh --tests    and the tests: GoogleTest, Google Benchmark,
+#   tools/bootstrap.sh --mpi      and Open MPI (mpirun, and the library a build
+#                                 finds to run one simulation over ranks;
+#                                 docs/parallel.md)
+#   tools/bootstrap.sh --tests    and the tests: GoogleTest, Google Benchmark, Open MPI,
 #                                 the plotting tools (the tools' tests use them),
 #                                 and clang with LLVM's OpenMP runtime for the
 #                                 ThreadSanitizer build of .ci/run
@@ -14,13 +17,15 @@
 set -euo pipefail
 run=(cmake ninja-build g++ make pkg-config libeigen3-dev nlohmann-json3-dev libspdlog-dev libfmt-dev python3)
 plots=(python3-matplotlib python3-numpy)
-tests=(googletest libgtest-dev libbenchmark-dev clang libomp-dev)
+mpi=(openmpi-bin libopenmpi-dev)
+tests=(googletest libgtest-dev libbenchmark-dev clang libomp-dev "${mpi[@]}")
 packages=("${run[@]}")
 for option in "$@"; do
   case $option in
     --plots) packages+=("${plots[@]}") ;;
+    --mpi) packages+=("${mpi[@]}") ;;
     --tests) packages+=("${plots[@]}" "${tests[@]}") ;;
-    *) echo "tools/bootstrap.sh: unknown option '$option'; takes --plots or --tests" >&2; exit 2 ;;
+    *) echo "tools/bootstrap.sh: unknown option '$option'; takes --plots, --mpi or --tests" >&2; exit 2 ;;
   esac
 done
 missing=()

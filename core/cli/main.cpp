@@ -13,6 +13,7 @@
 
 #include "cli/command_line.hpp"
 #include "errors.hpp"
+#include "parallel/ranks.hpp"
 #include "plugin/closest_match.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "run/bench.hpp"
@@ -220,6 +221,20 @@ void wait_passively_unless_told(char** argv) {
 
 int main(int argc, char** argv) {
     wait_passively_unless_told(argv);
+    const swell::MpiSession mpi(argc, argv);
+    if (mpi.ranks().size() > 1) {
+        // Until a simulation can be split over ranks, N copies of the same run
+        // would write one folder at once: refused on every rank (no rank waits
+        // for another), said once.
+        if (mpi.ranks().root())
+            std::fprintf(stderr,
+                         "swell: error: started as %d MPI ranks, but this version runs a "
+                         "simulation on one rank; start it without mpirun or srun, or with one "
+                         "task (mpirun -np 1), and use --threads for this machine's cores "
+                         "(docs/parallel.md)\n",
+                         mpi.ranks().size());
+        return swell::exit_code::bad_input;
+    }
     try {
         return run(argc, argv);
     } catch (const swell::InputError& e) {

@@ -319,3 +319,14 @@ add_test(NAME cli.threads_wait_passively_unless_told
   COMMAND bash -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/runs/wait' && env -u OMP_WAIT_POLICY '$<TARGET_FILE:swell>' run '${valid}' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/default' --quiet && grep -q 'OMP_WAIT_POLICY passive' '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/default/log.txt' && OMP_WAIT_POLICY=active '$<TARGET_FILE:swell>' run '${valid}' --out '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/active' --quiet && grep -q 'OMP_WAIT_POLICY active' '${CMAKE_CURRENT_BINARY_DIR}/runs/wait/active/log.txt' && echo 'wait policy: ok'")
 set_tests_properties(cli.threads_wait_passively_unless_told PROPERTIES
   ENVIRONMENT "SWELL_PLUGIN_PATH=" PASS_REGULAR_EXPRESSION "wait policy: ok")
+
+# Under mpirun (where the build has MPI): one rank gives the plain process's
+# results; more are refused cleanly until a simulation can be split
+# (docs/parallel.md).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi.one_rank_is_a_plain_run_and_more_are_refused
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_ranks.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:swell> ${valid})
+  set_tests_properties(mpi.one_rank_is_a_plain_run_and_more_are_refused PROPERTIES
+    PASS_REGULAR_EXPRESSION "mpi_ranks: ok"
+    ENVIRONMENT "SWELL_PLUGIN_PATH=;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan_mpi.supp")
+endif()
