@@ -42,4 +42,17 @@ HaloPlan plan_halo(const Decomposition& decomposition, int rank, const double* c
     return plan;
 }
 
+std::vector<std::vector<std::uint32_t>> plan_migration(const Decomposition& decomposition, int rank,
+                                                       const double* const x[3], int dimension,
+                                                       std::size_t n) {
+    std::vector<std::vector<std::uint32_t>> leaving(decomposition.boxes.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d p(x[0][i], x[1][i], dimension == 3 ? x[2][i] : 0.0);
+        const int owner = decomposition.owner_of(p);
+        if (owner != rank)
+            leaving[static_cast<std::size_t>(owner)].push_back(static_cast<std::uint32_t>(i));
+    }
+    return leaving;
+}
+
 }  // namespace swell

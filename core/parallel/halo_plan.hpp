@@ -29,6 +29,14 @@ struct HaloPlan {
 HaloPlan plan_halo(const Decomposition& decomposition, int rank, const double* const x[3],
                    int dimension, double radius, const std::array<double, 3>& period);
 
+// For the points `rank` holds (x, n of them), those whose position has left
+// its box: leaving[r] lists, in increasing index, the points rank r owns now
+// (Decomposition::owner_of), after the drift and any periodic wrap. They
+// migrate: their columns travel to r and leave this rank's store.
+std::vector<std::vector<std::uint32_t>> plan_migration(const Decomposition& decomposition, int rank,
+                                                       const double* const x[3], int dimension,
+                                                       std::size_t n);
+
 // The distance from x to the box, each axis taken to its nearest periodic image.
 double distance_to(const Subdomain& box, const Eigen::Vector3d& x, int dimension,
                    const std::array<double, 3>& period);

@@ -24,16 +24,17 @@ gtest_discover_tests(unit_tests TEST_FILTER "CellList.*:FluidRates.*"
   PROPERTIES LABELS threaded ENVIRONMENT "${SWELL_THREADED_TEST_ENVIRONMENT}")
 
 # Under mpirun, where the build has MPI: the halo exchanged over 1-4 ranks
-# gives each rank its points' sums exactly as one process does
+# gives each rank its points' sums exactly as one process does, and
+# migration hands every point that left its box to its new owner
 # (docs/parallel.md). --oversubscribe: 4 ranks on this 2-core machine.
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   add_executable(mpi_tests halo_exchange_mpi_test.cpp)
   target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
   target_link_libraries(mpi_tests PRIVATE swell_core GTest::gtest)
   foreach(ranks 1 2 3 4)
-    add_test(NAME mpi.halo_exchange_on_${ranks}_ranks
+    add_test(NAME mpi.halo_and_migration_on_${ranks}_ranks
       COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:mpi_tests>)
-    set_tests_properties(mpi.halo_exchange_on_${ranks}_ranks PROPERTIES TIMEOUT 120
+    set_tests_properties(mpi.halo_and_migration_on_${ranks}_ranks PROPERTIES TIMEOUT 120
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan_mpi.supp")
   endforeach()
 endif()

@@ -143,6 +143,65 @@ TEST(HaloExchange, EveryRankSumsItsPointsAsOneProcessDoes) {
     }
 }
 
+TEST(Migration, HandsEveryPointThatLeftItsBoxToItsNewOwner) {
+    // Each rank's own points move 0.15 m along x (a periodic x of length 2
+    // wraps them); those that left the box go to the owner of their new
+    // place, with their values. Afterwards each rank holds exactly the
+    // points its box holds, each point once between the ranks.
+    const Ranks& ranks = *world;
+    const Cloud cloud;
+    const std::size_t n = cloud.size();
+    const Decomposition d =
+        bisect_coordinates(cloud.x, 3, n, nullptr, ranks.size(), {0, 0, 0}, {2, 1, 1});
+    std::vector<std::uint64_t> id;
+    std::vector<double> c[3], value;
+    for (std::size_t i = 0; i < n; ++i)
+        if (d.owner[i] == ranks.rank()) {
+            id.push_back(i);
+            c[0].push_back(std::fmod(cloud.c[0][i] + 0.15, 2.0));
+            c[1].push_back(cloud.c[1][i]);
+            c[2].push_back(cloud.c[2][i]);
+            value.push_back(cloud.value[i]);
+        }
+    const double* x[3] = {c[0].data(), c[1].data(), c[2].data()};
+    const auto leaving = plan_migration(d, ranks.rank(), x, 3, id.size());
+    std::vector<std::vector<std::uint64_t>> ids(static_cast<std::size_t>(ranks.size()));
+    std::vector<std::vector<double>> columns(static_cast<std::size_t>(ranks.size()));
+    std::vector<bool> gone(id.size(), false);
+    for (int r = 0; r < ranks.size(); ++r)
+        for (const std::uint32_t k : leaving[static_cast<std::size_t>(r)]) {
+            ASSERT_NE(r, ranks.rank());
+            ids[static_cast<std::size_t>(r)].push_back(id[k]);
+            columns[static_cast<std::size_t>(r)].insert(columns[static_cast<std::size_t>(r)].end(),
+                                                        {c[0][k], c[1][k], c[2][k], value[k]});
+            gone[k] = true;
+        }
+    const auto got_ids = ranks.exchange(ids);
+    const auto got = ranks.exchange(columns);
+    std::set<std::uint64_t> held;
+    for (std::size_t k = 0; k < id.size(); ++k)
+        if (!gone[k])
+            held.insert(id[k]);
+    for (int r = 0; r < ranks.size(); ++r) {
+        const auto& from_ids = got_ids[static_cast<std::size_t>(r)];
+        const auto& from = got[static_cast<std::size_t>(r)];
+        for (std::size_t k = 0; k < from_ids.size(); ++k) {
+            const std::uint64_t i = from_ids[k];
+            EXPECT_TRUE(held.insert(i).second) << "point " << i << " arrived twice";
+            EXPECT_EQ(from[4 * k + 3], cloud.value[i]);
+            EXPECT_EQ(from[4 * k], std::fmod(cloud.c[0][i] + 0.15, 2.0));
+        }
+    }
+    std::set<std::uint64_t> expected;
+    for (std::size_t i = 0; i < n; ++i)
+        if (d.owner_of({std::fmod(cloud.c[0][i] + 0.15, 2.0), cloud.c[1][i], cloud.c[2][i]}) ==
+            ranks.rank())
+            expected.insert(i);
+    EXPECT_EQ(held, expected) << "rank " << ranks.rank();
+    const std::vector<double> counts = ranks.all_gather(static_cast<double>(held.size()));
+    EXPECT_EQ(std::accumulate(counts.begin(), counts.end(), 0.0), static_cast<double>(n));
+}
+
 TEST(Ranks, AgreeToStopWhenAnyOneDoes) {
     const Ranks& ranks = *world;
     EXPECT_FALSE(ranks.any(false));
