@@ -3,7 +3,7 @@
 linear wave theory.
 
     tools/wave_tank.py scene --dx DX > SCENE.json
-    tools/wave_tank.py compare RUN [RUN ...] [--out DIR] [--labels A,B,...]
+    tools/wave_tank.py compare RUN [RUN ...] [--out DIR] [--labels A,B,...] [--window T0,T1]
     tools/wave_tank.py check      # the committed scenes are what `scene` writes
 
 The flume: water d = 0.5 m deep over x in [0, 8] m, a piston paddle on the
@@ -18,7 +18,9 @@ and gives at each gauge the wave height (the mean of crest minus the next
 trough), the period (the mean up-crossing period), and from the gauges
 together the phase speed (a straight line through the up-crossing times
 against x), against linear theory: H, T, and c = L / T from the dispersion
-relation omega^2 = g k tanh(k d). Writes DIR/table.md, DIR/table.csv and
+relation omega^2 = g k tanh(k d); and the height's fall from the first gauge
+to the last (x = 1 to 4 m), 1 - H(4) / H(1) of a straight line fitted to
+the heights against x. Writes DIR/table.md, DIR/table.csv and
 DIR/gauges.png.
 """
 import argparse
@@ -66,7 +68,7 @@ def scene(dx):
             "smoothing_ratio": math.sqrt(3),
             "kernel": {"type": "wendland_c2"},
             "eos": {"type": "tait", "c": 25, "gamma": 7},
-            "artificial_viscosity": 0.01,
+            "artificial_viscosity": 0,
             "density_diffusion": "fourtakas",
             "wall_density": "extrapolated",
             "blocks": [{"min": [0, 0], "max": [LENGTH, DEPTH]}],
@@ -154,13 +156,20 @@ def analyse(run):
     return rows, c
 
 
+def fall(rows):
+    """1 - H(last) / H(first) of the straight line through the heights against x."""
+    slope, intercept = fit_line([r["x"] for r in rows], [r["H"] for r in rows])
+    return 1 - (intercept + slope * GAUGES[-1]) / (intercept + slope * GAUGES[0])
+
+
 def compare(runs, out, labels):
     th = theory()
     os.makedirs(out, exist_ok=True)
-    lines = ["theory: H = %.3f m, T = %.3f s, L = %.3f m, c = %.3f m/s, kd = %.3f" %
-             (HEIGHT, PERIOD, th["L"], th["c"], th["kd"]), ""]
+    lines = ["theory: H = %.3f m, T = %.3f s, L = %.3f m, c = %.3f m/s, kd = %.3f; window [%g, %g] s" %
+             (HEIGHT, PERIOD, th["L"], th["c"], th["kd"], WINDOW[0], WINDOW[1]), ""]
     heads = ["run"] + ["H at x = %g" % x for x in GAUGES] + ["mean H / theory", "mean T / theory",
-                                                             "c / theory", "points", "wall time [s]"]
+                                                             "c / theory", "fall over 3 m (fit)",
+                                                             "points", "wall time [s]"]
     lines += ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
     table = []
     for run, label in zip(runs, labels):
@@ -169,7 +178,7 @@ def compare(runs, out, labels):
         mean_h = sum(r["H"] for r in rows) / len(rows)
         mean_t = sum(r["T"] for r in rows) / len(rows)
         row = [label] + [r["H"] for r in rows] + [mean_h / HEIGHT, mean_t / PERIOD, c / th["c"],
-                                                  summary.get("points", ""),
+                                                  fall(rows), summary.get("points", ""),
                                                   summary.get("wall_seconds", "")]
         table.append(row)
         fmt = lambda v: ("%.4g" % v) if isinstance(v, float) else str(v)
@@ -203,6 +212,11 @@ def compare(runs, out, labels):
     print("wrote", os.path.join(out, "gauges.png"))
 
 
+def set_window(text):
+    global WINDOW
+    WINDOW = tuple(float(v) for v in text.split(","))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -212,11 +226,14 @@ def main():
     c.add_argument("runs", nargs="+")
     c.add_argument("--out", default="runs/wave_tank_compare")
     c.add_argument("--labels")
+    c.add_argument("--window", help="T0,T1: the time window [s], default 7,12")
     sub.add_parser("check")
     a = parser.parse_args()
     if a.command == "scene":
         print(json.dumps(scene(a.dx), indent=2))
     elif a.command == "compare":
+        if a.window:
+            set_window(a.window)
         labels = a.labels.split(",") if a.labels else [os.path.basename(r.rstrip("/")) for r in a.runs]
         compare(a.runs, a.out, labels)
     else:

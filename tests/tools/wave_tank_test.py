@@ -20,7 +20,7 @@ sys.path.insert(0, str(REPO / "tools"))
 import wave_tank as wt  # noqa: E402
 
 
-def make_run(folder, height, speed_factor=1.0):
+def make_run(folder, height, speed_factor=1.0, fall=0.0):
     folder.mkdir(parents=True, exist_ok=True)
     th = wt.theory()
     omega = 2 * math.pi / wt.PERIOD
@@ -30,8 +30,8 @@ def make_run(folder, height, speed_factor=1.0):
         w.writerow(["time", "step"] + ["height_%d" % i for i in range(len(wt.GAUGES))])
         for n in range(0, 2401):
             t = n * 0.005
-            w.writerow([t, n] + [wt.DEPTH + 0.5 * height * math.sin(k * x - omega * t)
-                                 for x in wt.GAUGES])
+            w.writerow([t, n] + [wt.DEPTH + 0.5 * height * (1 - fall * (x - 1) / 3) *
+                                 math.sin(k * x - omega * t) for x in wt.GAUGES])
     (folder / "summary.json").write_text(json.dumps({"points": 1, "wall_seconds": 1.0}))
 
 
@@ -50,6 +50,12 @@ def main():
     for r in rows:
         assert abs(r["H"] / wt.HEIGHT - 0.9) < 0.002, r
     assert abs(c / th["c"] - 0.95) < 0.003, c
+    # A height falling linearly by 9% from x = 1 to 4: the fit gives the 9%.
+    make_run(work / "falling", wt.HEIGHT, fall=0.09)
+    rows, _ = wt.analyse(str(work / "falling"))
+    assert abs(wt.fall(rows) - 0.09) < 0.002, wt.fall(rows)
+    rows, _ = wt.analyse(str(work / "theory"))
+    assert abs(wt.fall(rows)) < 0.002, wt.fall(rows)
     print("wave_tank: ok")
 
 

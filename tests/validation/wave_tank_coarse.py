@@ -7,10 +7,11 @@ regular waves from the piston, H = 0.06 m, T = 1.2 s in water 0.5 m deep.
 Bounds, from the run measured on 2026-12-22 (docs/results/validation.md)
 and margins for another compiler or CPU:
   - the wave height at the first gauge (x = 1 m) within 5% of H (measured
-    0.978 H), and the mean over the seven gauges within 0.88-1.0 H (0.941: the
-    waves lose 8% of their height over 3 m at three points per height);
-  - the period within 1% of T (0.999) and the phase speed within 4% of
-    linear theory's 1.707 m/s (1.021: the finite height's speed-up is about
+    1.008 H), and the mean over the seven gauges within 0.92-1.02 H (0.972:
+    the waves lose 6% of their height over 3 m at three points per height,
+    inviscid; with the artificial viscosity 0.01 the scene had before, 0.941);
+  - the period within 1% of T (1.000) and the phase speed within 4% of
+    linear theory's 1.707 m/s (1.013: the finite height's speed-up is about
     1% by Stokes's third order; the rest is the method's).
 """
 import os
@@ -39,8 +40,8 @@ def main():
     failed = []
     if not abs(first - 1) < 0.05:
         failed.append("the height at x = 1 is %.3f H, expected within 5%% of H" % first)
-    if not 0.88 <= mean_h <= 1.0:
-        failed.append("the mean height is %.3f H, expected 0.88-1.0 H" % mean_h)
+    if not 0.92 <= mean_h <= 1.02:
+        failed.append("the mean height is %.3f H, expected 0.92-1.02 H" % mean_h)
     if not abs(mean_t - 1) < 0.01:
         failed.append("the period is %.4f T, expected within 1%%" % mean_t)
     if not abs(speed - 1) < 0.04:
