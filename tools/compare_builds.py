@@ -81,7 +81,7 @@ def main():
         runs = sorted(speeds[b])
         median = statistics.median(runs)
         print(f"{b}\n  particle-steps/s: median {median:.3g}, best {runs[-1]:.3g}, "
-              f"ratio of medians {median / reference:.2f}; runs {' '.join(f'{s:.3g}' for s in runs)}")
+              f"ratio of medians {median / reference:.3f}; runs {' '.join(f'{s:.3g}' for s in runs)}")
         if costs[b] and costs[args.build[0]]:
             cost = statistics.median(costs[b])
             print(f"  wall s per simulated s: median {cost:.4g}, "

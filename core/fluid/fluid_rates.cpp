@@ -81,17 +81,30 @@ DiffusionConstants<Real> constants_of(const DensityDiffusion& d) {
     return k;
 }
 
+// The dissipative terms of the forces pass: Monaghan's artificial viscosity,
+// the Riemann solver's (ArtificialViscosity::riemann_eta), both or neither.
+enum class Dissipation { none, monaghan, riemann, both };
+constexpr bool has_monaghan(Dissipation d) {
+    return d == Dissipation::monaghan || d == Dissipation::both;
+}
+constexpr bool has_riemann(Dissipation d) {
+    return d == Dissipation::riemann || d == Dissipation::both;
+}
+
 // The pair loop of pass 1, compiled for each dimension, with and without the
-// viscosity term and the separation rate the CFL step needs (a scene pays in
-// the hot loop only for what it uses), and in each precision of the sums.
+// dissipative terms and the separation rate the CFL step needs (a scene pays
+// in the hot loop only for what it uses), and in each precision of the sums.
 // Returns max_ij u_ij.r_ij / (r_ij^2 + eta^2) over the fluid rows when
 // measured, 0 otherwise.
-template <int Dimension, bool with_viscosity, bool measure_rate, class Real>
+template <int Dimension, Dissipation dissipation, bool measure_rate, class Real>
 double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                      const KernelTable& kernel, const Eigen::Vector3d& gravity,
                      const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
                      Real* factor_out) {
-    constexpr bool with_velocities = with_viscosity || measure_rate;
+    constexpr bool with_viscosity = has_monaghan(dissipation);
+    constexpr bool with_riemann = has_riemann(dissipation);
+    constexpr bool with_density = with_viscosity || with_riemann;
+    constexpr bool with_velocities = with_density || measure_rate;
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(particles.size());
     const VectorColumns a = particles.vector(field::acceleration);
     const Kind* kind = particles.kind();
@@ -100,6 +113,8 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
     const Real two_alpha_c_h =
         static_cast<Real>(2 * viscosity.alpha * viscosity.sound_speed * viscosity.h);
     const Real eta2 = static_cast<Real>(0.01 * viscosity.h * viscosity.h);
+    const Real riemann_eta = static_cast<Real>(viscosity.riemann_eta);
+    const Real c0 = static_cast<Real>(viscosity.sound_speed);
     const Real *x0 = in.x[0], *x1 = in.x[1], *x2 = in.x[2];
     const Real *u0 = in.u[0], *u1 = in.u[1], *u2 = in.u[2];
     const Real *rho = in.rho, *m = in.m, *p_over_rho2 = in.p_over_rho2;
@@ -117,7 +132,7 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
         const Real ui = with_velocities ? u0[i] : Real(0), vi = with_velocities ? u1[i] : Real(0);
         const Real wi = with_velocities && Dimension == 3 ? u2[i] : Real(0);
         const Real pi_over_rho2 = p_over_rho2[i];
-        const Real rho_i = with_viscosity ? rho[i] : Real(0);
+        const Real rho_i = with_density ? rho[i] : Real(0);
         Real ax = 0, ay = 0, az = 0;
         // The largest separation rate as the bits of a non-negative float,
         // whose order is the integer order: an integer max reduction, which
@@ -152,6 +167,19 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                 // Pi_ij = -alpha c h mu_ij / rho_ij in one division; approaching pairs only.
                 const Real approaching = dot < 0 ? dot : Real(0);
                 s -= two_alpha_c_h * approaching / ((r2 + eta2) * (rho_i + rho[j]));
+            }
+            if constexpr (with_riemann) {
+                // The Riemann problem's dissipation, P* - (p_i + p_j)/2 =
+                // rho_ij beta (U_L - U_R) / 2 with U_L - U_R = -u_ij.r_ij/r the
+                // speed at which the pair closes (0 when it opens) and beta =
+                // min(eta (U_L - U_R), c0), in the momentum equation's
+                // 2 P* / (rho_i rho_j) beside the pressures' own term; fluid
+                // pairs only (fluid_rates.hpp says why).
+                const Real closing = dot < 0 ? -dot / (std::sqrt(r2) + Real(1e-12)) : Real(0);
+                const Real beta = riemann_eta * closing < c0 ? riemann_eta * closing : c0;
+                const Real rho_j = rho[j];
+                const Real fluid_pair = kind[j] == Kind::Fluid ? Real(1) : Real(0);
+                s += fluid_pair * Real(0.5) * (rho_i + rho_j) * beta * closing / (rho_i * rho_j);
             }
             s *= m[j] * f;
             ax -= s * dx;
@@ -287,20 +315,26 @@ double run_accelerations(ParticleStore& particles, const NeighbourList& neighbou
                          const KernelTable& kernel, const Eigen::Vector3d& gravity,
                          const ArtificialViscosity& viscosity, const ForceArrays<Real>& in,
                          Real* factor, bool measure_rate) {
-    auto run = [&]<int Dimension, bool viscous, bool measured>() {
-        return accelerations<Dimension, viscous, measured>(particles, neighbours, kernel, gravity,
-                                                           viscosity, in, factor);
+    auto run = [&]<int Dimension, Dissipation form, bool measured>() {
+        return accelerations<Dimension, form, measured>(particles, neighbours, kernel, gravity,
+                                                        viscosity, in, factor);
     };
-    auto with_rate = [&]<int Dimension, bool viscous>() {
-        return measure_rate ? run.template operator()<Dimension, viscous, true>()
-                            : run.template operator()<Dimension, viscous, false>();
+    auto with_rate = [&]<int Dimension, Dissipation form>() {
+        return measure_rate ? run.template operator()<Dimension, form, true>()
+                            : run.template operator()<Dimension, form, false>();
     };
-    auto in_dimension = [&]<bool viscous>() {
-        return particles.dimension() == 3 ? with_rate.template operator()<3, viscous>()
-                                          : with_rate.template operator()<2, viscous>();
+    auto in_dimension = [&]<Dissipation form>() {
+        return particles.dimension() == 3 ? with_rate.template operator()<3, form>()
+                                          : with_rate.template operator()<2, form>();
     };
-    return viscosity.alpha > 0 ? in_dimension.template operator()<true>()
-                               : in_dimension.template operator()<false>();
+    const bool monaghan = viscosity.alpha > 0, riemann = viscosity.riemann_eta > 0;
+    if (monaghan && riemann)
+        return in_dimension.template operator()<Dissipation::both>();
+    if (monaghan)
+        return in_dimension.template operator()<Dissipation::monaghan>();
+    if (riemann)
+        return in_dimension.template operator()<Dissipation::riemann>();
+    return in_dimension.template operator()<Dissipation::none>();
 }
 
 template <class Real>
@@ -347,7 +381,8 @@ void compute_accelerations(ParticleStore& particles, const NeighbourList& neighb
     const ConstVectorColumns x = std::as_const(particles).vector(field::position);
     const ConstVectorColumns u = std::as_const(particles).vector(field::velocity);
     const double* m = particles.scalar(field::mass);
-    const bool viscous = viscosity.alpha > 0;
+    // Both dissipative terms read the velocities and densities.
+    const bool viscous = viscosity.alpha > 0 || viscosity.riemann_eta > 0;
     const bool with_velocities = viscous || terms.measure_separation_rate;
     terms.precision = precision;
 

@@ -23,10 +23,24 @@ void update_pressure(ParticleStore& particles, const EquationOfState& eos);
 // Monaghan's (1992) artificial viscosity: Pi_ij = -alpha c h mu_ij / rho_ij for
 // approaching pairs (u_ij . r_ij < 0), mu_ij = u_ij . r_ij / (r^2 + 0.01 h^2),
 // rho_ij the mean density. Off (alpha = 0) in the paper's scenes.
+//
+// And, on its own or beside it, the dissipation of the low-dissipation
+// Riemann solver of Zhang, Hu and Adams (2017, "A weakly compressible SPH
+// method based on a low-dissipation Riemann solver", J. Comput. Phys. 335):
+// the pair's interface pressure P* = (p_i + p_j)/2 + rho_ij beta (U_L - U_R)/2,
+// U_L - U_R = -u_ij.r_ij/|r_ij| the speed at which the pair closes (0 when it
+// opens), beta = min(eta (U_L - U_R), c0); only the dissipative part is
+// added, 2 (P* - (p_i + p_j)/2) / (rho_i rho_j), beside the pressures' own
+// p_i/rho_i^2 + p_j/rho_j^2. Quadratic in the closing speed below c0 / eta: it
+// acts where points meet fast, hardly in slow flow. Fluid pairs only: wall
+// points carry no normal for the wall's own Riemann problem, and along the
+// pair line a point sliding over a floor closes on the wall points ahead of
+// it (with wall pairs the term held SPHERIC Test 2's front back 0.065 s).
 struct ArtificialViscosity {
     double alpha = 0;        // 0 = off: the pair loop then has no viscosity term at all
     double sound_speed = 0;  // c
     double h = 0;            // smoothing length
+    double riemann_eta = 0;  // eta of the limiter (Zhang et al.: 3); 0 = off
 };
 
 // A density-diffusion term in the continuity equation (delta-SPH), for the

@@ -87,6 +87,13 @@ std::vector<ParameterSpec> make_scene_members() {
                     .at_least(0)
                     .describe("alpha of Monaghan's artificial viscosity; 0 (off) in the paper's "
                               "scenes, about 0.01-0.1 to damp noise in validation tanks"),
+                number("riemann_dissipation")
+                    .default_value(0.0)
+                    .at_least(0)
+                    .describe("eta of the low-dissipation Riemann solver's limiter (Zhang, Hu "
+                              "and Adams 2017; docs/method.md, section 1.5): fluid pairs "
+                              "closing at speed v add rho min(eta v, c0) v / 2 to their "
+                              "interface pressure; 0 (off) by default, 3 in the paper"),
                 boolean("no_penetration")
                     .default_value(true)
                     .describe("hold back a fluid point whose step would take it into a wall: "

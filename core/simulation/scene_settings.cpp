@@ -32,6 +32,7 @@ FluidSettings fluid_settings(const Json& f) {
                      : walls == "rest"     ? WallDensity::Rest
                                            : WallDensity::Extrapolated;
     s.artificial_viscosity = f["artificial_viscosity"].get<double>();
+    s.riemann_dissipation = f["riemann_dissipation"].get<double>();
     const std::string diffusion = f["density_diffusion"].get<std::string>();
     s.density_diffusion = diffusion == "molteni_colagrossi"
                               ? DensityDiffusion::Type::MolteniColagrossi

@@ -46,6 +46,7 @@ struct FluidSettings {
     double rest_density = 0, spacing = 0, smoothing_ratio = 0;
     WallDensity wall_density{};
     double artificial_viscosity = 0;
+    double riemann_dissipation = 0;
     DensityDiffusion::Type density_diffusion{};
     double density_diffusion_delta = 0;
     Precision precision{};

@@ -128,7 +128,7 @@ FluidModel Simulation::make_fluid_model(LoadedScene& scene, const FluidSettings&
                            "sound_speed() = " + format_number(model.sound_speed) +
                                " m/s; expected a finite number > 0");
     model.wall_density = f.wall_density;
-    model.viscosity = {f.artificial_viscosity, model.sound_speed, model.h};
+    model.viscosity = {f.artificial_viscosity, model.sound_speed, model.h, f.riemann_dissipation};
     model.diffusion.type = f.density_diffusion;
     model.diffusion.delta = f.density_diffusion_delta;
     model.diffusion.h = model.h;

@@ -108,12 +108,12 @@ swell::NeighbourList neighbours_of(Block& block, const swell::KernelTable& table
     return neighbours;
 }
 
-Rates rates(Block& block, Precision precision, double alpha) {
+Rates rates(Block& block, Precision precision, double alpha, double riemann_eta = 0) {
     const CubicSpline3d kernel;
     const swell::KernelTable table(kernel, block.h, 3);
     const swell::NeighbourList neighbours = neighbours_of(block, table);
     swell::PairTerms terms;
-    const swell::ArtificialViscosity viscosity{alpha, 20.0, block.h};
+    const swell::ArtificialViscosity viscosity{alpha, 20.0, block.h, riemann_eta};
     swell::compute_accelerations(block.store, neighbours, table, Eigen::Vector3d::Zero(), viscosity,
                                  terms, precision);
     swell::compute_density_rates(block.store, neighbours, table, true, terms);
@@ -147,9 +147,10 @@ double largest_abs(const std::vector<double>& v) {
 // image) would give.
 TEST(FluidRates, SinglePrecisionSumsAgreeWithDouble) {
     for (const double alpha : {0.0, 0.1}) {
+        const double eta = alpha > 0 ? 3.0 : 0.0;  // with the dissipative terms, both
         Block a(5), b(5);
-        const Rates d = rates(a, Precision::Double, alpha);
-        const Rates s = rates(b, Precision::Single, alpha);
+        const Rates d = rates(a, Precision::Double, alpha, eta);
+        const Rates s = rates(b, Precision::Single, alpha, eta);
         const double a_scale = largest_norm(d.acceleration);
         const double rho_scale = largest_abs(d.density_rate);
         ASSERT_GT(a_scale, 0);
@@ -180,7 +181,7 @@ TEST(FluidRates, SinglePrecisionSumsAgreeWithDouble) {
 TEST(FluidRates, PressureForcesBalanceInBothPrecisions) {
     for (const Precision precision : {Precision::Double, Precision::Single}) {
         Block block;
-        const Rates r = rates(block, precision, 0.1);
+        const Rates r = rates(block, precision, 0.1, 3.0);
         const double* m = block.store.scalar(field::mass);
         Eigen::Vector3d total = Eigen::Vector3d::Zero();
         double scale = 0;
@@ -193,6 +194,56 @@ TEST(FluidRates, PressureForcesBalanceInBothPrecisions) {
                     total.norm(), scale);
         EXPECT_LT(total.norm(), (single ? 1e-7 : 1e-12) * scale);
     }
+}
+
+// The Riemann solver's dissipation (ArtificialViscosity::riemann_eta) on two
+// points 0.8 h apart along x with no pressure: the push apart when they
+// close at speed w, rho min(eta w, c0) w / 2 of interface pressure, against
+// the formula through the kernel's own gradient; nothing when they open;
+// four times the push at twice the speed below c0 / eta, twice above it.
+double riemann_push(double closing_speed) {
+    swell::ParticleStore store{3};
+    swell::Domain domain;
+    domain.dimension = 3;
+    domain.min = Eigen::Vector3d(-0.1, -0.1, -0.1);
+    domain.max = Eigen::Vector3d(0.1, 0.1, 0.1);
+    for (const char* name : {field::velocity, field::velocity_half, field::acceleration})
+        store.declare_vector(name);
+    store.declare_scalar(field::density, 1000);
+    store.declare_scalar(field::density_rate);
+    store.declare_scalar(field::pressure);
+    store.declare_scalar(field::mass, 0.008);
+    store.add_points(2, Kind::Fluid);
+    const double h = 0.02, r = 0.8 * h;
+    store.set_vector_at(field::position, 1, Eigen::Vector3d(r, 0, 0));
+    store.set_vector_at(field::velocity, 0, Eigen::Vector3d(closing_speed / 2, 0, 0));
+    store.set_vector_at(field::velocity, 1, Eigen::Vector3d(-closing_speed / 2, 0, 0));
+    const CubicSpline3d kernel;
+    const swell::KernelTable table(kernel, h, 3);
+    swell::CellList cells;
+    cells.build(store, domain, table.radius());
+    swell::NeighbourList neighbours;
+    std::array<bool, swell::kind_count> rows{};
+    rows[static_cast<int>(Kind::Fluid)] = true;
+    neighbours.build(cells, store, rows);
+    swell::PairTerms terms;
+    const swell::ArtificialViscosity riemann{0, 20.0, h, 3.0};
+    swell::compute_accelerations(store, neighbours, table, Eigen::Vector3d::Zero(), riemann, terms);
+    return -store.vector_at(field::acceleration, 0).x();  // point 0 pushed towards -x
+}
+
+TEST(RiemannDissipation, PushesClosingPairsApartQuadraticallyBelowTheLimit) {
+    const double h = 0.02, r = 0.8 * h, c0 = 20, eta = 3, m = 0.008, rho = 1000;
+    const double w = 1.0;  // below c0 / eta = 6.7 m/s
+    // -m (2 (P* - p) / rho^2) W'(r) / r (x_0 - x_1), P* - p = rho eta w^2 / 2.
+    const double gradient = CubicSpline3d().derivative(r / h) / (h * h * h * h);
+    const double expected = -m * (rho * eta * w * w / (rho * rho)) * gradient;
+    EXPECT_NEAR(riemann_push(w), expected, 1e-3 * expected);
+    EXPECT_GT(riemann_push(w), 0);
+    EXPECT_EQ(riemann_push(-w), 0.0) << "an opening pair gains nothing";
+    EXPECT_NEAR(riemann_push(2 * w) / riemann_push(w), 4.0, 1e-9);
+    EXPECT_NEAR(riemann_push(40) / riemann_push(20), 2.0, 1e-9) << "above c0 / eta: beta = c0";
+    (void)c0;
 }
 
 }  // namespace
