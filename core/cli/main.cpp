@@ -122,8 +122,19 @@ int run(int argc, char** argv) {
     }
     if (a.command == "run" || a.command == "sweep")
         swell::install_interrupt_handlers();  // before anything takes long
-    if (a.threads > 0)
+    if (a.threads > 0) {
         swell::use_threads(a.threads);
+        // Open MPI binds a rank to one core unless told otherwise (as do
+        // taskset and some Slurm set-ups): the threads would then share it
+        // and run no faster than one.
+        if (a.threads > swell::machine_cores())
+            std::fprintf(stderr,
+                         "swell: warning: --threads %d, but this process may run on only %d "
+                         "CPU(s) (its CPU affinity: mpirun binds each rank to one core unless "
+                         "started with --bind-to none or --map-by slot:PE=%d); its threads will "
+                         "share them\n",
+                         a.threads, swell::machine_cores(), a.threads);
+    }
     if (a.command == "run") {
         swell::RunOptions options;
         options.strict = a.strict;

@@ -330,3 +330,11 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     PASS_REGULAR_EXPRESSION "mpi_ranks: ok"
     ENVIRONMENT "SWELL_PLUGIN_PATH=;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan_mpi.supp")
 endif()
+
+# More threads than the process's CPUs (mpirun's default binding, taskset):
+# said, as the threads would share the CPUs.
+add_test(NAME cli.threads_beyond_the_cpu_affinity_are_warned
+  COMMAND ${expect} 0 "^swell: warning: --threads 2, but this process may run on only 1 CPU\\(s\\)"
+          -- taskset -c 0 $<TARGET_FILE:swell> bench ${valid} --threads 2 --steps 2 --warmup 1
+  WORKING_DIRECTORY "${scenes}")
+set_tests_properties(cli.threads_beyond_the_cpu_affinity_are_warned PROPERTIES ENVIRONMENT "SWELL_PLUGIN_PATH=")
