@@ -328,7 +328,7 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_ranks.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:swell> ${valid})
   set_tests_properties(mpi.one_rank_is_a_plain_run_and_more_are_refused PROPERTIES
     PASS_REGULAR_EXPRESSION "mpi_ranks: ok"
-    ENVIRONMENT "SWELL_PLUGIN_PATH=;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan_mpi.supp")
+    ENVIRONMENT "SWELL_PLUGIN_PATH=")
 endif()
 
 # More threads than the process's CPUs (mpirun's default binding, taskset):

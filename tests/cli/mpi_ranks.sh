@@ -8,15 +8,19 @@ mpiexec=$1 swell=$2 scene=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1  # CI runs as root
+# Under mpirun, LeakSanitizer (the sanitizer build) is off: Open MPI keeps
+# memory at exit in components it has unloaded, which it cannot attribute.
+# The plain run keeps it on.
+mpi_asan="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$swell" run "$scene" --out "$work/plain" --quiet >/dev/null 2>&1 || fail "the plain run failed"
-timeout 120 "$mpiexec" -np 1 "$swell" run "$scene" --out "$work/one" --quiet \
+ASAN_OPTIONS=$mpi_asan timeout 120 "$mpiexec" -np 1 "$swell" run "$scene" --out "$work/one" --quiet \
   >"$work/one.out" 2>&1 || { cat "$work/one.out"; fail "one rank under $mpiexec failed"; }
 cmp -s "$work/plain/series.csv" "$work/one/series.csv" ||
   fail "one rank under MPI gave another series.csv than a plain process"
 
-timeout 60 "$mpiexec" --oversubscribe -np 3 "$swell" run "$scene" --out "$work/three" \
+ASAN_OPTIONS=$mpi_asan timeout 60 "$mpiexec" --oversubscribe -np 3 "$swell" run "$scene" --out "$work/three" \
   >"$work/three.out" 2>&1
 rc=$?
 [ "$rc" = 124 ] && fail "3 ranks did not stop within 60 s"
