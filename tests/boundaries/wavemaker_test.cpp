@@ -50,9 +50,13 @@ Paddle paddle(const swell::Simulation& s) {
 // tools/wave_tank.py), so S = 0.042351 m; all its points move together, and
 // its speed peaks at omega S / 2.
 TEST(PistonWavemaker, MovesItsPaddleByTheStrokeOfLinearTheory) {
-    // A little water by the paddle only: the paddle's motion is the test, not the waves.
+    // A little water by the paddle only: the paddle's motion is the test, not
+    // the waves. The blob, 0.2 m deep, sloshes hard against the paddle: with
+    // the flume's inviscid fluid a point is squeezed out of the domain at the
+    // paddle's foot at t = 2.3 s (the flume itself, 0.5 m deep, runs inviscid
+    // to 12 s), so it keeps the viscosity the flume had before, 0.01.
     auto scene = load(tank, {"/time/end=3.9", "/time/step_rule=fixed", "/time/step=0.0005",
-                             "/fluid/blocks/0/max=[0.3, 0.2]"});
+                             "/fluid/blocks/0/max=[0.3, 0.2]", "/fluid/artificial_viscosity=0.01"});
     swell::Simulation s(scene);
     const double stroke = 0.06 / 1.4167467934547295, omega = 2 * std::numbers::pi / 1.2;
     ASSERT_EQ(paddle(s).points, 4u * 50u);  // 4 rows (2h = 3.46 dx) from y = 0 to 1
