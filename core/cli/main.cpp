@@ -127,13 +127,14 @@ int run(int argc, char** argv) {
         // Open MPI binds a rank to one core unless told otherwise (as do
         // taskset and some Slurm set-ups): the threads would then share it
         // and run no faster than one.
-        if (a.threads > swell::machine_cores())
+        const int cores = swell::machine_cores();
+        if (a.threads > cores)
             std::fprintf(stderr,
                          "swell: warning: --threads %d, but this process may run on only %d "
                          "CPU(s) (its CPU affinity: mpirun binds each rank to one core unless "
                          "started with --bind-to none or --map-by slot:PE=%d); its threads will "
                          "share them\n",
-                         a.threads, swell::machine_cores(), a.threads);
+                         a.threads, cores, a.threads);
     }
     if (a.command == "run") {
         swell::RunOptions options;

@@ -151,7 +151,8 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
             Real dz = Dimension == 3 ? zi - x2[j] : Real(0);
             image.apply(dx, dy, dz);
             const Real r2 = dx * dx + dy * dy + dz * dz;
-            const Real f = gradient_factor(std::sqrt(r2));
+            const Real r = std::sqrt(r2);
+            const Real f = gradient_factor(r);
             factor[k] = f;  // continuity reads it (the positions do not move in between)
             Real s = pi_over_rho2 + p_over_rho2[j];
             const Real dot = with_velocities ? (ui - u0[j]) * dx + (vi - u1[j]) * dy +
@@ -175,7 +176,7 @@ double accelerations(ParticleStore& particles, const NeighbourList& neighbours,
                 // min(eta (U_L - U_R), c0), in the momentum equation's
                 // 2 P* / (rho_i rho_j) beside the pressures' own term; fluid
                 // pairs only (fluid_rates.hpp says why).
-                const Real closing = dot < 0 ? -dot / (std::sqrt(r2) + Real(1e-12)) : Real(0);
+                const Real closing = dot < 0 ? -dot / (r + Real(1e-12)) : Real(0);
                 const Real beta = riemann_eta * closing < c0 ? riemann_eta * closing : c0;
                 const Real rho_j = rho[j];
                 const Real fluid_pair = kind[j] == Kind::Fluid ? Real(1) : Real(0);

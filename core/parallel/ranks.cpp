@@ -19,10 +19,6 @@ bool Ranks::launched_by_mpi() {
     return false;
 }
 
-bool Ranks::built_with_mpi() {
-    return SWELL_WITH_MPI != 0;
-}
-
 #if SWELL_WITH_MPI
 
 std::vector<double> Ranks::all_gather(double value) const {
@@ -49,11 +45,6 @@ std::string Ranks::broadcast(const std::string& from_root) const {
     // Counts are ints: a text longer than 2 GiB would go in pieces; none is.
     MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
     return text;
-}
-
-void Ranks::barrier() const {
-    if (size_ > 1)
-        MPI_Barrier(MPI_COMM_WORLD);
 }
 
 namespace {
@@ -101,21 +92,6 @@ std::vector<std::vector<T>> exchange_all(const std::vector<std::vector<T>>& to, 
 }
 }  // namespace
 
-std::vector<std::vector<double>> Ranks::exchange(const std::vector<std::vector<double>>& to) const {
-    if (static_cast<int>(to.size()) != size_)
-        throw std::logic_error("Ranks::exchange: " + std::to_string(to.size()) + " parts for " +
-                               std::to_string(size_) + " ranks");
-    return size_ == 1 ? to : exchange_all(to, size_);
-}
-
-std::vector<std::vector<std::uint64_t>> Ranks::exchange(
-    const std::vector<std::vector<std::uint64_t>>& to) const {
-    if (static_cast<int>(to.size()) != size_)
-        throw std::logic_error("Ranks::exchange: " + std::to_string(to.size()) + " parts for " +
-                               std::to_string(size_) + " ranks");
-    return size_ == 1 ? to : exchange_all(to, size_);
-}
-
 MpiSession::MpiSession(int& argc, char**& argv) {
     if (!Ranks::launched_by_mpi())
         return;
@@ -134,14 +110,6 @@ MpiSession::~MpiSession() {
         MPI_Finalize();
 }
 
-void MpiSession::abort_all(int exit_code) const {
-    if (initialised_ && ranks_.size() > 1)
-        MPI_Abort(MPI_COMM_WORLD, exit_code);
-    if (initialised_)
-        MPI_Finalize();
-    std::exit(exit_code);
-}
-
 #else  // a build without MPI: one rank
 
 std::vector<double> Ranks::all_gather(double value) const {
@@ -153,27 +121,26 @@ bool Ranks::any(bool value) const {
 std::string Ranks::broadcast(const std::string& from_root) const {
     return from_root;
 }
-void Ranks::barrier() const {}
-std::vector<std::vector<double>> Ranks::exchange(const std::vector<std::vector<double>>& to) const {
-    if (to.size() != 1)
-        throw std::logic_error("Ranks::exchange: " + std::to_string(to.size()) +
-                               " parts for 1 rank");
-    return to;
-}
-std::vector<std::vector<std::uint64_t>> Ranks::exchange(
-    const std::vector<std::vector<std::uint64_t>>& to) const {
-    if (to.size() != 1)
-        throw std::logic_error("Ranks::exchange: " + std::to_string(to.size()) +
-                               " parts for 1 rank");
-    return to;
-}
 
 MpiSession::MpiSession(int&, char**&) {}
 MpiSession::~MpiSession() = default;
-void MpiSession::abort_all(int exit_code) const {
-    std::exit(exit_code);
-}
 
 #endif
+
+template <class T>
+std::vector<std::vector<T>> Ranks::exchange(const std::vector<std::vector<T>>& to) const {
+    if (static_cast<int>(to.size()) != size_)
+        throw std::logic_error("Ranks::exchange: " + std::to_string(to.size()) + " parts for " +
+                               std::to_string(size_) + " ranks");
+#if SWELL_WITH_MPI
+    if (size_ > 1)
+        return exchange_all(to, size_);
+#endif
+    return to;
+}
+template std::vector<std::vector<double>> Ranks::exchange(
+    const std::vector<std::vector<double>>&) const;
+template std::vector<std::vector<std::uint64_t>> Ranks::exchange(
+    const std::vector<std::vector<std::uint64_t>>&) const;
 
 }  // namespace swell

@@ -31,19 +31,16 @@ class Ranks {
     bool any(bool value) const;
     // The root's text, on every rank.
     std::string broadcast(const std::string& from_root) const;
-    void barrier() const;
     // Each rank's values for every rank (to[r] goes to rank r), exchanged:
     // the result's [r] is what rank r sent this one. to.size() == size().
-    // The halo and migrating points travel this way.
-    std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& to) const;
-    std::vector<std::vector<std::uint64_t>> exchange(
-        const std::vector<std::vector<std::uint64_t>>& to) const;
+    // The halo and migrating points travel this way. T: double (columns)
+    // or std::uint64_t (ids).
+    template <class T>
+    std::vector<std::vector<T>> exchange(const std::vector<std::vector<T>>& to) const;
 
     // Whether this process was started by an MPI launcher: Open MPI's,
     // MPICH's or Slurm's environment (a launcher sets it before main runs).
     static bool launched_by_mpi();
-    // Whether this build can run more than one rank.
-    static bool built_with_mpi();
 
   private:
     friend class MpiSession;
@@ -62,10 +59,6 @@ class MpiSession {
     MpiSession& operator=(const MpiSession&) = delete;
 
     const Ranks& ranks() const { return ranks_; }
-    // Ends every rank of the job with this exit code (a failure on one rank
-    // must never leave the others waiting for it); a process without MPI
-    // just exits.
-    [[noreturn]] void abort_all(int exit_code) const;
 
   private:
     Ranks ranks_;

@@ -233,17 +233,16 @@ double riemann_push(double closing_speed) {
 }
 
 TEST(RiemannDissipation, PushesClosingPairsApartQuadraticallyBelowTheLimit) {
-    const double h = 0.02, r = 0.8 * h, c0 = 20, eta = 3, m = 0.008, rho = 1000;
+    const double h = 0.02, r = 0.8 * h, eta = 3, m = 0.008, rho = 1000;
     const double w = 1.0;  // below c0 / eta = 6.7 m/s
     // -m (2 (P* - p) / rho^2) W'(r) / r (x_0 - x_1), P* - p = rho eta w^2 / 2.
     const double gradient = CubicSpline3d().derivative(r / h) / (h * h * h * h);
     const double expected = -m * (rho * eta * w * w / (rho * rho)) * gradient;
+    ASSERT_GT(expected, 0);
     EXPECT_NEAR(riemann_push(w), expected, 1e-3 * expected);
-    EXPECT_GT(riemann_push(w), 0);
     EXPECT_EQ(riemann_push(-w), 0.0) << "an opening pair gains nothing";
     EXPECT_NEAR(riemann_push(2 * w) / riemann_push(w), 4.0, 1e-9);
     EXPECT_NEAR(riemann_push(40) / riemann_push(20), 2.0, 1e-9) << "above c0 / eta: beta = c0";
-    (void)c0;
 }
 
 }  // namespace
